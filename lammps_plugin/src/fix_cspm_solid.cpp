@@ -1,0 +1,351 @@
+// SPDX-License-Identifier: GPL-2.0-only
+// icecspm: fix cspm/solid -- see fix_cspm_solid.h.
+
+#include "fix_cspm_solid.h"
+
+#include "pair_cspm_solid.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "domain.h"
+#include "error.h"
+#include "force.h"
+#include "memory.h"
+#include "modify.h"
+#include "update.h"
+#include "utils.h"
+
+#include <cmath>
+#include <cstring>
+#include <string>
+
+using namespace LAMMPS_NS;
+using namespace FixConst;
+
+namespace icecspm {
+
+namespace {
+const char *const kStyle = "fix cspm/solid";
+}
+
+FixCSPMSolid::FixCSPMSolid(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, narg, arg)
+{
+  if (!atom->rho_flag || !atom->vest_flag)
+    error->all(FLERR, "{} requires atom_style sph (per-atom rho and vest)", kStyle);
+  int iarg = 3;
+  while (iarg < narg) {
+    const std::string keyword = arg[iarg];
+    if (keyword == "cfl") {
+      if (iarg + 1 >= narg) utils::missing_cmd_args(FLERR, std::string(kStyle) + " cfl", error);
+      cfl_number = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (!(cfl_number > 0.0) || cfl_number > 1.0)
+        error->all(FLERR, iarg + 1, "{}: cfl must be in (0, 1], got {}", kStyle, arg[iarg + 1]);
+      iarg += 2;
+    } else {
+      error->all(FLERR, iarg, "{}: unknown keyword {} (accepted: cfl)", kStyle, keyword);
+    }
+  }
+
+  time_integrate = 1;
+  restart_global = 1;
+  restart_peratom = 1;
+  create_attribute = 1;
+  maxexchange = kRestartValues;
+  scalar_flag = 1;
+  vector_flag = 1;
+  size_vector = 4;
+  global_freq = 1;
+  extscalar = 1;
+  extvector = -1;
+  extlist = new int[4]{1, 1, 1, 0};
+  peratom_flag = 1;
+  size_peratom_cols = 6;
+  peratom_freq = 1;
+
+  FixCSPMSolid::grow_arrays(atom->nmax);
+  atom->add_callback(Atom::GROW);
+  atom->add_callback(Atom::RESTART);
+  for (int i = 0; i < atom->nlocal; i++) FixCSPMSolid::set_arrays(i);
+}
+
+FixCSPMSolid::~FixCSPMSolid()
+{
+  atom->delete_callback(id, Atom::GROW);
+  atom->delete_callback(id, Atom::RESTART);
+  memory->destroy(stress);
+  memory->destroy(xsph);
+  memory->destroy(rho_prev);
+  delete[] extlist;
+  extlist = nullptr;
+}
+
+int FixCSPMSolid::setmask()
+{
+  return INITIAL_INTEGRATE | POST_INTEGRATE | FINAL_INTEGRATE;
+}
+
+void FixCSPMSolid::init()
+{
+  pair = dynamic_cast<PairCSPMSolid *>(force->pair_match("^cspm/solid$", 0));
+  if (!pair) error->all(FLERR, "{} requires pair_style cspm/solid", kStyle);
+  if (modify->get_fix_by_style("^cspm/solid$").size() > 1)
+    error->all(FLERR, "{}: only one fix cspm/solid may be defined", kStyle);
+  pair->set_cfl(cfl_number);
+  dtv = update->dt;
+  dtf = 0.5 * update->dt * force->ftm2v;
+
+  const int nlocal = atom->nlocal;
+  int *type = atom->type;
+  for (int i = 0; i < nlocal; i++) {
+    if (!pair->is_solid_type(type[i])) continue;
+    if (!(atom->rho[i] > 0.0))
+      error->one(FLERR, "{}: atom {} has density {} (set it with 'set ... sph/rho', must be > 0)",
+                 kStyle, atom->tag[i], atom->rho[i]);
+  }
+  // before the first integrated step the state has no history: the velocity at force time is
+  // v, and the gradient volumes use the current density
+  if (steps_integrated == 0.0) {
+    for (int i = 0; i < nlocal; i++) {
+      if (!pair->is_solid_type(type[i])) continue;
+      for (int k = 0; k < 3; k++) atom->vest[i][k] = atom->v[i][k];
+      rho_prev[i] = atom->rho[i];
+    }
+  }
+}
+
+void FixCSPMSolid::reset_dt()
+{
+  dtv = update->dt;
+  dtf = 0.5 * update->dt * force->ftm2v;
+}
+
+void FixCSPMSolid::setup(int /*vflag*/)
+{
+  check_state("setup");
+}
+
+void FixCSPMSolid::initial_integrate(int /*vflag*/)
+{
+  double **x = atom->x;
+  double **v = atom->v;
+  double **f = atom->f;
+  double **vest = atom->vest;
+  int *mask = atom->mask;
+  int *type = atom->type;
+  const int nlocal = (igroup == atom->firstgroup) ? atom->nfirst : atom->nlocal;
+  for (int i = 0; i < nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    const double m = atom->rmass_flag ? atom->rmass[i] : atom->mass[type[i]];
+    const double dtfm = dtf / m;
+    for (int k = 0; k < 3; k++) {
+      v[i][k] += dtfm * f[i][k];
+      vest[i][k] = v[i][k];
+      x[i][k] += dtv * (v[i][k] + xsph[i][k]);
+    }
+  }
+}
+
+void FixCSPMSolid::post_integrate()
+{
+  // solid atoms outside the group: the velocity at force time is their (prescribed) velocity
+  double **v = atom->v;
+  double **vest = atom->vest;
+  int *mask = atom->mask;
+  int *type = atom->type;
+  const int nlocal = atom->nlocal;
+  for (int i = 0; i < nlocal; i++) {
+    if ((mask[i] & groupbit) || !pair->is_solid_type(type[i])) continue;
+    for (int k = 0; k < 3; k++) vest[i][k] = v[i][k];
+  }
+}
+
+void FixCSPMSolid::final_integrate()
+{
+  double **v = atom->v;
+  double **f = atom->f;
+  int *mask = atom->mask;
+  int *type = atom->type;
+  const int nlocal = (igroup == atom->firstgroup) ? atom->nfirst : atom->nlocal;
+  for (int i = 0; i < nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    const double m = atom->rmass_flag ? atom->rmass[i] : atom->mass[type[i]];
+    const double dtfm = dtf / m;
+    for (int k = 0; k < 3; k++) v[i][k] += dtfm * f[i][k];
+  }
+  steps_integrated += 1.0;
+  check_state("step");
+}
+
+/* ---------------------------------------------------------------------------------------------
+   stability and sanity: one reduction per step
+------------------------------------------------------------------------------------------------ */
+
+void FixCSPMSolid::check_state(const char *where)
+{
+  double **x = atom->x;
+  double **v = atom->v;
+  double *rho = atom->rho;
+  tagint *tag = atom->tag;
+  int *type = atom->type;
+  const int nlocal = atom->nlocal;
+  double bad_tag = 1.0e300;
+  for (int i = 0; i < nlocal; i++) {
+    if (!pair->is_solid_type(type[i])) continue;
+    bool finite = std::isfinite(rho[i]);
+    for (int k = 0; k < 3; k++) finite = finite && std::isfinite(x[i][k]) && std::isfinite(v[i][k]);
+    for (int k = 0; k < 6; k++) finite = finite && std::isfinite(stress[i][k]);
+    if (!finite && static_cast<double>(tag[i]) < bad_tag) bad_tag = static_cast<double>(tag[i]);
+  }
+  double local[2] = {pair->local_stable_timestep(), bad_tag};
+  double global[2];
+  MPI_Allreduce(local, global, 2, MPI_DOUBLE, MPI_MIN, world);
+  if (global[1] < 1.0e300)
+    error->all(FLERR, "{}: atom {} has a non-finite position, velocity, density or stress at step {} "
+               "({}); the run is unstable (check the time step, the viscosity and the boundary set-up)",
+               kStyle, static_cast<bigint>(global[1]), update->ntimestep, where);
+  const double dt_stable = global[0];
+  if (update->dt > dt_stable * (1.0 + 1.0e-12))
+    error->all(FLERR, "{}: timestep {} s exceeds the stable estimate {} s at step {} ({}); "
+               "the estimate is cfl * min_i h/(c_p + |v_i| + 0.6(alpha c0 + beta max|phi_ij|)) with "
+               "cfl = {}: use timestep <= {} or change cfl",
+               kStyle, update->dt, dt_stable, update->ntimestep, where, cfl_number, dt_stable);
+}
+
+double FixCSPMSolid::stable_timestep()
+{
+  double local = pair ? pair->local_stable_timestep() : 0.0;
+  double global = 0.0;
+  MPI_Allreduce(&local, &global, 1, MPI_DOUBLE, MPI_MIN, world);
+  return global;
+}
+
+void FixCSPMSolid::energies(double &strain, double &kinetic)
+{
+  double local[2] = {0.0, 0.0};
+  if (pair) {
+    double **v = atom->v;
+    double *rho = atom->rho;
+    int *type = atom->type;
+    for (int i = 0; i < atom->nlocal; i++) {
+      if (!pair->is_solid_type(type[i])) continue;
+      const double m = atom->rmass_flag ? atom->rmass[i] : atom->mass[type[i]];
+      const ElasticMaterial &mat = pair->material(type[i]);
+      local[0] += m / rho[i] * mat.strain_energy_density(stress[i], mat.pressure(rho[i]));
+      local[1] += 0.5 * m * (v[i][0] * v[i][0] + v[i][1] * v[i][1] + v[i][2] * v[i][2]);
+    }
+  }
+  double global[2];
+  MPI_Allreduce(local, global, 2, MPI_DOUBLE, MPI_SUM, world);
+  strain = global[0];
+  kinetic = global[1] * force->mvv2e;
+}
+
+double FixCSPMSolid::compute_scalar()
+{
+  double strain, kinetic;
+  energies(strain, kinetic);
+  return strain;
+}
+
+double FixCSPMSolid::compute_vector(int n)
+{
+  if (n == 3) return stable_timestep();
+  double strain, kinetic;
+  energies(strain, kinetic);
+  if (n == 0) return strain;
+  if (n == 1) return kinetic;
+  return strain + kinetic;
+}
+
+/* ---------------------------------------------------------------------------------------------
+   per-atom arrays
+------------------------------------------------------------------------------------------------ */
+
+void FixCSPMSolid::grow_arrays(int nmax)
+{
+  memory->grow(stress, nmax, 6, "cspm/solid:stress");
+  memory->grow(xsph, nmax, 3, "cspm/solid:xsph");
+  memory->grow(rho_prev, nmax, "cspm/solid:rho_prev");
+  array_atom = stress;
+}
+
+void FixCSPMSolid::copy_arrays(int i, int j, int /*delflag*/)
+{
+  for (int k = 0; k < 6; k++) stress[j][k] = stress[i][k];
+  for (int k = 0; k < 3; k++) xsph[j][k] = xsph[i][k];
+  rho_prev[j] = rho_prev[i];
+}
+
+void FixCSPMSolid::set_arrays(int i)
+{
+  for (int k = 0; k < 6; k++) stress[i][k] = 0.0;
+  for (int k = 0; k < 3; k++) xsph[i][k] = 0.0;
+  rho_prev[i] = atom->rho ? atom->rho[i] : 0.0;
+}
+
+int FixCSPMSolid::pack_exchange(int i, double *buf)
+{
+  for (int k = 0; k < 6; k++) buf[k] = stress[i][k];
+  buf[6] = rho_prev[i];
+  return kRestartValues;
+}
+
+int FixCSPMSolid::unpack_exchange(int nlocal, double *buf)
+{
+  for (int k = 0; k < 6; k++) stress[nlocal][k] = buf[k];
+  rho_prev[nlocal] = buf[6];
+  for (int k = 0; k < 3; k++) xsph[nlocal][k] = 0.0;
+  return kRestartValues;
+}
+
+int FixCSPMSolid::pack_restart(int i, double *buf)
+{
+  buf[0] = kRestartValues + 1;
+  for (int k = 0; k < 6; k++) buf[1 + k] = stress[i][k];
+  buf[7] = rho_prev[i];
+  return kRestartValues + 1;
+}
+
+void FixCSPMSolid::unpack_restart(int nlocal, int nth)
+{
+  double **extra = atom->extra;
+  int m = 0;
+  for (int k = 0; k < nth; k++) m += static_cast<int>(extra[nlocal][m]);
+  m++;
+  for (int k = 0; k < 6; k++) stress[nlocal][k] = extra[nlocal][m++];
+  rho_prev[nlocal] = extra[nlocal][m++];
+  for (int k = 0; k < 3; k++) xsph[nlocal][k] = 0.0;
+}
+
+int FixCSPMSolid::size_restart(int /*nlocal*/)
+{
+  return kRestartValues + 1;
+}
+
+int FixCSPMSolid::maxsize_restart()
+{
+  return kRestartValues + 1;
+}
+
+void FixCSPMSolid::write_restart(FILE *fp)
+{
+  if (comm->me == 0) {
+    const int size = sizeof(double);
+    fwrite(&size, sizeof(int), 1, fp);
+    fwrite(&steps_integrated, sizeof(double), 1, fp);
+  }
+}
+
+void FixCSPMSolid::restart(char *buf)
+{
+  double value;
+  std::memcpy(&value, buf, sizeof(double));
+  steps_integrated = value;
+}
+
+double FixCSPMSolid::memory_usage()
+{
+  return static_cast<double>(atom->nmax) * 10 * sizeof(double);
+}
+
+}    // namespace icecspm

@@ -1,0 +1,78 @@
+// SPDX-License-Identifier: GPL-2.0-only
+// icecspm: fix cspm/solid -- per-atom state and time integration of the CSPM solid.
+//
+// Owns the deviatoric stress s (6 components), the density of the previous step (the volumes
+// of the last gradient pass) and the XSPH velocity; migrates them with their atoms and writes
+// them to restart files. Integrates the atoms of its group (paper Eq. 12, velocity Verlet):
+//   v^{n+1/2} = v^n + dt/2 a^n,  vest = v^{n+1/2},  x^{n+1} = x^n + dt (v^{n+1/2} + v_xsph^n)
+//   (pair: rho^{n+1}, s^{n+1} advanced with L(v^{n+1/2}); forces a^{n+1})
+//   v^{n+1} = v^{n+1/2} + dt/2 a^{n+1}
+// i.e. leapfrog for (x, rho, s) against v: symplectic for the linear elastic part.
+// Atoms of solid types outside the group keep their x and v (clamped, or prescribed by
+// fix move) and still carry stress; their vest is set to v.
+// Outputs the strain + kinetic energy and the stable time step; stops the run on a time step
+// above the stable estimate or a non-finite state (naming the atom and step).
+
+#ifdef FIX_CLASS
+#else
+
+#ifndef ICECSPM_FIX_CSPM_SOLID_H
+#define ICECSPM_FIX_CSPM_SOLID_H
+
+#include "fix.h"
+
+namespace icecspm {
+
+class PairCSPMSolid;
+
+class FixCSPMSolid : public LAMMPS_NS::Fix {
+ public:
+  FixCSPMSolid(LAMMPS_NS::LAMMPS *, int, char **);
+  ~FixCSPMSolid() override;
+  int setmask() override;
+  void init() override;
+  void setup(int) override;
+  void initial_integrate(int) override;
+  void post_integrate() override;
+  void final_integrate() override;
+  void reset_dt() override;
+  double compute_scalar() override;
+  double compute_vector(int) override;
+
+  void grow_arrays(int) override;
+  void copy_arrays(int, int, int) override;
+  void set_arrays(int) override;
+  int pack_exchange(int, double *) override;
+  int unpack_exchange(int, double *) override;
+  int pack_restart(int, double *) override;
+  void unpack_restart(int, int) override;
+  int size_restart(int) override;
+  int maxsize_restart() override;
+  void write_restart(FILE *) override;
+  void restart(char *) override;
+  double memory_usage() override;
+
+  double **deviatoric_stress() { return stress; }
+  double **xsph_velocity() { return xsph; }
+  double *previous_density() { return rho_prev; }
+
+ private:
+  static constexpr int kRestartValues = 7;    // s[6], rho_prev
+
+  double **stress = nullptr;
+  double **xsph = nullptr;
+  double *rho_prev = nullptr;
+  double cfl_number = 0.25;
+  double dtv = 0.0, dtf = 0.0;
+  double steps_integrated = 0.0;    // stored as double in the restart file
+  PairCSPMSolid *pair = nullptr;
+
+  void check_state(const char *where);
+  void energies(double &strain, double &kinetic);
+  double stable_timestep();
+};
+
+}    // namespace icecspm
+
+#endif
+#endif

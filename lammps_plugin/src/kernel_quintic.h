@@ -1,0 +1,117 @@
+// SPDX-License-Identifier: GPL-2.0-only
+// icecspm: quintic spline kernel of Morris (1996), support 3h (paper Eq. 11).
+//
+// W(R,h) = alpha_d * { (3-R)^5 - 6(2-R)^5 + 15(1-R)^5   0 <= R < 1
+//                      (3-R)^5 - 6(2-R)^5               1 <= R < 2
+//                      (3-R)^5                          2 <= R < 3
+//                      0                                R >= 3 },   R = r/h
+// with the exact normalisation constants (physics.md §1.2):
+//   alpha_1 = 1/(120 h), alpha_2 = 7/(478 pi h^2), alpha_3 = 1/(120 pi h^3)
+// (not the often-copied 3/(359 pi h^3) in 3D, which integrates to 1.0027855).
+//
+// Header-only, no LAMMPS dependency: unit-tested on its own (tests/cpp).
+
+#ifndef ICECSPM_KERNEL_QUINTIC_H
+#define ICECSPM_KERNEL_QUINTIC_H
+
+#include "math_constants.h"
+
+namespace icecspm {
+
+class QuinticKernel {
+ public:
+  QuinticKernel() = default;
+  QuinticKernel(double smoothing_length, int dimension) { set(smoothing_length, dimension); }
+
+  void set(double smoothing_length, int dimension)
+  {
+    h_ = smoothing_length;
+    inv_h_ = 1.0 / smoothing_length;
+    dimension_ = dimension;
+    alpha_ = normalisation(smoothing_length, dimension);
+  }
+
+  // exact normalisation constant alpha_d for dimension 1, 2 or 3 (0 for anything else)
+  static double normalisation(double h, int dimension)
+  {
+    if (dimension == 1) return 1.0 / (120.0 * h);
+    if (dimension == 2) return 7.0 / (478.0 * kPi * h * h);
+    if (dimension == 3) return 1.0 / (120.0 * kPi * h * h * h);
+    return 0.0;
+  }
+
+  double smoothing_length() const { return h_; }
+  double support_radius() const { return 3.0 * h_; }
+  int dimension() const { return dimension_; }
+
+  // kernel value W(r)
+  double value(double r) const
+  {
+    const double q = r * inv_h_;
+    if (q >= 3.0) return 0.0;
+    const double a = 3.0 - q;
+    const double a2 = a * a;
+    double w = a2 * a2 * a;
+    if (q < 2.0) {
+      const double b = 2.0 - q;
+      const double b2 = b * b;
+      w -= 6.0 * b2 * b2 * b;
+      if (q < 1.0) {
+        const double c = 1.0 - q;
+        const double c2 = c * c;
+        w += 15.0 * c2 * c2 * c;
+      }
+    }
+    return alpha_ * w;
+  }
+
+  // radial derivative dW/dr
+  double derivative(double r) const
+  {
+    double w, dw;
+    value_and_derivative(r, w, dw);
+    return dw;
+  }
+
+  // W(r) and dW/dr together (one evaluation of the powers)
+  void value_and_derivative(double r, double &w, double &dw_dr) const
+  {
+    const double q = r * inv_h_;
+    if (q >= 3.0) {
+      w = 0.0;
+      dw_dr = 0.0;
+      return;
+    }
+    const double a = 3.0 - q;
+    const double a2 = a * a;
+    const double a4 = a2 * a2;
+    double wq = a4 * a;
+    double dq = -5.0 * a4;
+    if (q < 2.0) {
+      const double b = 2.0 - q;
+      const double b2 = b * b;
+      const double b4 = b2 * b2;
+      wq -= 6.0 * b4 * b;
+      dq += 30.0 * b4;
+      if (q < 1.0) {
+        const double c = 1.0 - q;
+        const double c2 = c * c;
+        const double c4 = c2 * c2;
+        wq += 15.0 * c4 * c;
+        dq -= 75.0 * c4;
+      }
+    }
+    w = alpha_ * wq;
+    dw_dr = alpha_ * inv_h_ * dq;
+  }
+
+ private:
+  double h_ = 1.0;
+  double inv_h_ = 1.0;
+  double alpha_ = 0.0;
+  int dimension_ = 3;
+};
+
+}    // namespace icecspm
+
+#endif

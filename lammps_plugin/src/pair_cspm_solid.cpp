@@ -1,0 +1,790 @@
+// SPDX-License-Identifier: GPL-2.0-only
+// icecspm: pair_style cspm/solid -- see pair_cspm_solid.h for the equations implemented.
+
+#include "pair_cspm_solid.h"
+
+#include "cspm_correction.h"
+#include "fix_cspm_solid.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "domain.h"
+#include "error.h"
+#include "force.h"
+#include "memory.h"
+#include "modify.h"
+#include "neigh_list.h"
+#include "neighbor.h"
+#include "update.h"
+#include "utils.h"
+
+#include <cmath>
+#include <cstring>
+#include <string>
+
+using namespace LAMMPS_NS;
+
+namespace icecspm {
+
+namespace {
+constexpr int kForwardState = 13;    // rho, s[6], A^{-1}[6]
+const char *const kStyle = "pair_style cspm/solid";
+constexpr int kArgSmoothingLength = 0;    // index of h among the pair_style arguments
+}    // namespace
+
+PairCSPMSolid::PairCSPMSolid(LAMMPS *lmp) : Pair(lmp)
+{
+  single_enable = 0;
+  restartinfo = 1;
+  one_coeff = 0;
+  manybody_flag = 1;
+  no_virial_fdotr_compute = 1;
+  comm_forward = kForwardState;
+  comm_reverse = 0;
+}
+
+PairCSPMSolid::~PairCSPMSolid()
+{
+  if (allocated) {
+    memory->destroy(setflag);
+    memory->destroy(cutsq);
+  }
+  memory->destroy(correction_inverse);
+  memory->destroy(total_stress);
+  memory->destroy(stress_correction);
+  memory->destroy(artificial);
+  memory->destroy(stress_rate);
+  memory->destroy(volume_density);
+  memory->destroy(reinit_density);
+}
+
+void PairCSPMSolid::allocate()
+{
+  allocated = 1;
+  const int n = atom->ntypes;
+  memory->create(setflag, n + 1, n + 1, "cspm/solid:setflag");
+  for (int i = 1; i <= n; i++)
+    for (int j = i; j <= n; j++) setflag[i][j] = 0;
+  memory->create(cutsq, n + 1, n + 1, "cspm/solid:cutsq");
+  ntypes_alloc = n;
+  materials.assign(n + 1, ElasticMaterial());
+  solid_type.assign(n + 1, 0);
+}
+
+/* ---------------------------------------------------------------------------------------------
+   pair_style cspm/solid h dx keyword value ...
+------------------------------------------------------------------------------------------------ */
+
+void PairCSPMSolid::settings(int narg, char **arg)
+{
+  if (narg < 2) utils::missing_cmd_args(FLERR, kStyle, error);
+  const double h = utils::numeric(FLERR, arg[0], false, lmp);
+  if (!(h > 0.0)) error->all(FLERR, kArgSmoothingLength, "{}: smoothing length h must be > 0, got {}", kStyle, arg[0]);
+  const double dx = utils::numeric(FLERR, arg[1], false, lmp);
+  if (!(dx > 0.0))
+    error->all(FLERR, 1, "{}: particle spacing dx must be > 0, got {}", kStyle, arg[1]);
+  if (dx > 3.0 * h)
+    error->all(FLERR, 1, "{}: particle spacing dx = {} must be < the kernel support 3h = {}",
+               kStyle, dx, 3.0 * h);
+  const int dimension = domain->dimension;
+  kernel.set(h, dimension);
+  particle_spacing = dx;
+  kernel_at_spacing = kernel.value(dx);
+
+  // defaults
+  form = MomentumForm::SYMMETRIC;
+  visc_alpha = visc_beta = 1.0;
+  artstress_eps = 0.3;
+  artstress_exponent = 4.0;
+  artstress_principal = true;
+  xsph_eps = 0.5;
+  stress_state = dimension == 3 ? StressState::THREE_D : StressState::PLANE_STRAIN;
+  plane_keyword_given = false;
+  use_correction = true;
+  eig_floor = 0.1;
+  reinit_every = 0;
+  reinit_method = DensityReinit::NONE;
+
+  auto need = [&](int iarg, int count, const std::string &keyword) {
+    if (iarg + count >= narg) utils::missing_cmd_args(FLERR, std::string(kStyle) + " " + keyword, error);
+  };
+
+  int iarg = 2;
+  while (iarg < narg) {
+    const std::string keyword = arg[iarg];
+    if (keyword == "form") {
+      need(iarg, 1, keyword);
+      const std::string value = arg[iarg + 1];
+      if (value == "symmetric") form = MomentumForm::SYMMETRIC;
+      else if (value == "difference") form = MomentumForm::DIFFERENCE;
+      else error->all(FLERR, iarg + 1, "{}: form must be symmetric or difference, got {}", kStyle, value);
+      iarg += 2;
+    } else if (keyword == "viscosity") {
+      need(iarg, 2, keyword);
+      visc_alpha = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      visc_beta = utils::numeric(FLERR, arg[iarg + 2], false, lmp);
+      if (visc_alpha < 0.0)
+        error->all(FLERR, iarg + 1, "{}: viscosity alpha must be >= 0, got {}", kStyle, visc_alpha);
+      if (visc_beta < 0.0)
+        error->all(FLERR, iarg + 2, "{}: viscosity beta must be >= 0, got {}", kStyle, visc_beta);
+      iarg += 3;
+    } else if (keyword == "artstress") {
+      need(iarg, 3, keyword);
+      artstress_eps = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      artstress_exponent = utils::numeric(FLERR, arg[iarg + 2], false, lmp);
+      const std::string frame = arg[iarg + 3];
+      if (artstress_eps < 0.0 || artstress_eps > 1.0)
+        error->all(FLERR, iarg + 1, "{}: artstress eps_r must be in [0, 1], got {}", kStyle, artstress_eps);
+      if (!(artstress_exponent > 0.0))
+        error->all(FLERR, iarg + 2, "{}: artstress exponent n must be > 0, got {}", kStyle, artstress_exponent);
+      if (frame == "principal") artstress_principal = true;
+      else if (frame == "component") artstress_principal = false;
+      else error->all(FLERR, iarg + 3, "{}: artstress frame must be principal or component, got {}", kStyle, frame);
+      iarg += 4;
+    } else if (keyword == "xsph") {
+      need(iarg, 1, keyword);
+      xsph_eps = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (xsph_eps < 0.0 || xsph_eps > 1.0)
+        error->all(FLERR, iarg + 1, "{}: xsph eps must be in [0, 1], got {}", kStyle, xsph_eps);
+      iarg += 2;
+    } else if (keyword == "plane") {
+      need(iarg, 1, keyword);
+      const std::string value = arg[iarg + 1];
+      if (dimension != 2)
+        error->all(FLERR, iarg, "{}: keyword plane {} needs dimension 2, this is a {}D simulation",
+                   kStyle, value, dimension);
+      if (value == "strain") stress_state = StressState::PLANE_STRAIN;
+      else if (value == "stress") stress_state = StressState::PLANE_STRESS;
+      else error->all(FLERR, iarg + 1, "{}: plane must be strain or stress, got {}", kStyle, value);
+      plane_keyword_given = true;
+      iarg += 2;
+    } else if (keyword == "correction") {
+      need(iarg, 1, keyword);
+      const std::string value = arg[iarg + 1];
+      if (value == "cspm") use_correction = true;
+      else if (value == "none") use_correction = false;
+      else error->all(FLERR, iarg + 1, "{}: correction must be cspm or none, got {}", kStyle, value);
+      iarg += 2;
+    } else if (keyword == "eigmin") {
+      need(iarg, 1, keyword);
+      eig_floor = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (!(eig_floor > 0.0) || eig_floor > 1.0)
+        error->all(FLERR, iarg + 1, "{}: eigmin must be in (0, 1], got {}", kStyle, eig_floor);
+      iarg += 2;
+    } else if (keyword == "reinit") {
+      need(iarg, 2, keyword);
+      reinit_every = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
+      const std::string method = arg[iarg + 2];
+      if (reinit_every < 0)
+        error->all(FLERR, iarg + 1, "{}: reinit period N must be >= 0 steps, got {}", kStyle, reinit_every);
+      if (method == "shepard") reinit_method = DensityReinit::SHEPARD;
+      else if (method == "mls") reinit_method = DensityReinit::MLS;
+      else if (method == "none") reinit_method = DensityReinit::NONE;
+      else error->all(FLERR, iarg + 2, "{}: reinit method must be shepard, mls or none, got {}", kStyle, method);
+      if (reinit_method == DensityReinit::NONE) reinit_every = 0;
+      if (reinit_every == 0) reinit_method = DensityReinit::NONE;
+      iarg += 3;
+    } else {
+      error->all(FLERR, iarg,
+                 "{}: unknown keyword {} (accepted: form, viscosity, artstress, xsph, plane, "
+                 "correction, eigmin, reinit)", kStyle, keyword);
+    }
+  }
+  // materials already set keep their moduli but follow a changed plane state
+  for (int t = 1; t <= ntypes_alloc; t++)
+    if (solid_type[t])
+      materials[t] = ElasticMaterial::make(materials[t].youngs_modulus, materials[t].poisson_ratio,
+                                           materials[t].reference_density, stress_state);
+}
+
+/* ---------------------------------------------------------------------------------------------
+   pair_coeff I J E nu rho0     (the material belongs to a type: I and J must be the same type(s))
+------------------------------------------------------------------------------------------------ */
+
+void PairCSPMSolid::coeff(int narg, char **arg)
+{
+  if (narg != 5)
+    error->all(FLERR, "pair_coeff for cspm/solid takes I J E nu rho0 (5 arguments), got {}", narg);
+  if (!allocated) allocate();
+  int ilo, ihi, jlo, jhi;
+  utils::bounds(FLERR, arg[0], 1, atom->ntypes, ilo, ihi, error);
+  utils::bounds(FLERR, arg[1], 1, atom->ntypes, jlo, jhi, error);
+  if (ilo != jlo || ihi != jhi)
+    error->all(FLERR, "pair_coeff cspm/solid: the material is per atom type, so I and J must "
+               "name the same type(s) (e.g. 1 1 or * *), got {} {}", arg[0], arg[1]);
+  const double E = utils::numeric(FLERR, arg[2], false, lmp);
+  const double nu = utils::numeric(FLERR, arg[3], false, lmp);
+  const double rho0 = utils::numeric(FLERR, arg[4], false, lmp);
+  if (!(E > 0.0)) error->all(FLERR, 2, "pair_coeff cspm/solid: Young's modulus E must be > 0 Pa, got {}", arg[2]);
+  if (!(nu > -1.0 && nu < 0.5))
+    error->all(FLERR, 3, "pair_coeff cspm/solid: Poisson ratio nu must be in (-1, 0.5), got {}", arg[3]);
+  if (!(rho0 > 0.0))
+    error->all(FLERR, 4, "pair_coeff cspm/solid: reference density rho0 must be > 0 kg/m^3, got {}", arg[4]);
+  for (int i = ilo; i <= ihi; i++) {
+    materials[i] = ElasticMaterial::make(E, nu, rho0, stress_state);
+    solid_type[i] = 1;
+    for (int j = i; j <= jhi; j++) setflag[i][j] = 1;
+  }
+}
+
+void PairCSPMSolid::init_style()
+{
+  if (!atom->rho_flag || !atom->vest_flag)
+    error->all(FLERR, "{} requires atom_style sph (per-atom rho and vest)", kStyle);
+  if (domain->dimension == 2 && stress_state == StressState::THREE_D)
+    error->all(FLERR, "{}: internal error, 2D run without a plane state", kStyle);
+  if (domain->dimension == 3 && plane_keyword_given)
+    error->all(FLERR, "{}: keyword plane is for 2D runs only, this is a 3D simulation", kStyle);
+  const auto fixes = modify->get_fix_by_style("^cspm/solid$");
+  if (fixes.empty())
+    error->all(FLERR, "{} requires fix cspm/solid (it owns the stress and integrates the solid)", kStyle);
+  if (fixes.size() > 1)
+    error->all(FLERR, "{} works with exactly one fix cspm/solid, found {}", kStyle, fixes.size());
+  fix = dynamic_cast<FixCSPMSolid *>(fixes.front());
+  if (!fix) error->all(FLERR, "{}: fix cspm/solid is not the icecspm fix", kStyle);
+  for (int t = 1; t <= atom->ntypes; t++)
+    if (solid_type[t] && !atom->rmass_flag && (!atom->mass_setflag || !atom->mass_setflag[t]))
+      error->all(FLERR, "{}: mass of atom type {} is not set", kStyle, t);
+  neighbor->add_request(this, NeighConst::REQ_FULL);
+}
+
+double PairCSPMSolid::init_one(int i, int j)
+{
+  if (!solid_type[i] || !solid_type[j])
+    error->all(FLERR, "{}: pair coefficients for types {} and {} are not set (pair_coeff I I E nu rho0)",
+               kStyle, solid_type[i] ? j : i, solid_type[i] ? j : i);
+  setflag[i][j] = 1;
+  return kernel.support_radius();
+}
+
+double PairCSPMSolid::atom_mass(int i) const
+{
+  return atom->rmass_flag ? atom->rmass[i] : atom->mass[atom->type[i]];
+}
+
+void PairCSPMSolid::grow_work_arrays()
+{
+  if (atom->nmax <= nmax_alloc) return;
+  nmax_alloc = atom->nmax;
+  memory->destroy(correction_inverse);
+  memory->destroy(total_stress);
+  memory->destroy(stress_correction);
+  memory->destroy(artificial);
+  memory->destroy(stress_rate);
+  memory->destroy(volume_density);
+  memory->destroy(reinit_density);
+  memory->create(correction_inverse, nmax_alloc, 6, "cspm/solid:correction_inverse");
+  memory->create(total_stress, nmax_alloc, 6, "cspm/solid:total_stress");
+  memory->create(stress_correction, nmax_alloc, 9, "cspm/solid:stress_correction");
+  memory->create(artificial, nmax_alloc, 6, "cspm/solid:artificial");
+  memory->create(stress_rate, nmax_alloc, 6, "cspm/solid:stress_rate");
+  memory->create(volume_density, nmax_alloc, "cspm/solid:volume_density");
+  memory->create(reinit_density, nmax_alloc, "cspm/solid:reinit_density");
+}
+
+/* ---------------------------------------------------------------------------------------------
+   one force evaluation
+------------------------------------------------------------------------------------------------ */
+
+void PairCSPMSolid::compute(int eflag, int vflag)
+{
+  ev_init(eflag, vflag);
+  if (update->whichflag == 2)
+    error->all(FLERR, "{} does not support energy minimisation (it has no potential energy)", kStyle);
+  grow_work_arrays();
+
+  // advance rho and s only in a real time step; a setup evaluation reproduces the forces of the
+  // step that produced the stored state
+  const bool advance = (update->setupflag == 0) && (update->whichflag == 1);
+  const int nlocal = atom->nlocal;
+
+  if (advance && reinit_every > 0 && update->ntimestep % reinit_every == 0) {
+    reinitialise_density(atom->rho);
+    comm_mode = CommMode::DENSITY;
+    comm->forward_comm(this, 1);
+  }
+
+  const double *density_for_volume = atom->rho;
+  if (!advance) {
+    const double *rho_prev = fix->previous_density();
+    for (int i = 0; i < nlocal; i++) volume_density[i] = rho_prev[i];
+    comm_mode = CommMode::VOLUME_DENSITY;
+    comm->forward_comm(this, 1);
+    density_for_volume = volume_density;
+  }
+
+  pass_gradients(density_for_volume, advance);
+
+  comm_mode = CommMode::STATE;
+  comm->forward_comm(this, kForwardState);
+
+  prepare_stress();
+  pass_forces();
+}
+
+/* ---------------------------------------------------------------------------------------------
+   density re-initialisation (Shepard or first-order MLS; physics.md §3.7), owned atoms
+------------------------------------------------------------------------------------------------ */
+
+void PairCSPMSolid::reinitialise_density(const double *density)
+{
+  double **x = atom->x;
+  int *type = atom->type;
+  const int dim = domain->dimension;
+  const double support_sq = kernel.support_radius() * kernel.support_radius();
+  const double w0 = kernel.value(0.0);
+  const int inum = list->inum;
+  int *ilist = list->ilist;
+  int *numneigh = list->numneigh;
+  int **firstneigh = list->firstneigh;
+
+  for (int ii = 0; ii < inum; ii++) {
+    const int i = ilist[ii];
+    if (!solid_type[type[i]]) continue;
+    const double mi = atom_mass(i);
+    // moment matrix M = sum_j V_j W_ij p p^T, p = [1, x_i - x_j], and the mass sums
+    double M[4][4] = {{0.0}};
+    double mass_w = mi * w0;
+    double vol_w = mi / density[i] * w0;
+    M[0][0] = vol_w;
+    const int *jlist = firstneigh[i];
+    const int jnum = numneigh[i];
+    for (int jj = 0; jj < jnum; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      if (!solid_type[type[j]]) continue;
+      const double d[3] = {x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]};
+      const double rsq = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+      if (rsq >= support_sq) continue;
+      const double w = kernel.value(std::sqrt(rsq));
+      const double mj = atom_mass(j);
+      const double vw = mj / density[j] * w;
+      mass_w += mj * w;
+      vol_w += vw;
+      const double p[4] = {1.0, d[0], d[1], d[2]};
+      for (int a = 0; a <= dim; a++)
+        for (int b = 0; b <= dim; b++) M[a][b] += vw * p[a] * p[b];
+    }
+    double shepard = mass_w / vol_w;
+    if (reinit_method == DensityReinit::SHEPARD) {
+      reinit_density[i] = shepard;
+      continue;
+    }
+    // solve M beta = e_0 by Gauss-Jordan with partial pivoting; fall back to Shepard if singular
+    const int n = dim + 1;
+    double aug[4][5] = {{0.0}};
+    for (int a = 0; a < n; a++) {
+      for (int b = 0; b < n; b++) aug[a][b] = M[a][b];
+      aug[a][n] = (a == 0) ? 1.0 : 0.0;
+    }
+    bool singular = false;
+    for (int c = 0; c < n && !singular; c++) {
+      int pivot = c;
+      for (int r = c + 1; r < n; r++)
+        if (std::fabs(aug[r][c]) > std::fabs(aug[pivot][c])) pivot = r;
+      if (std::fabs(aug[pivot][c]) < 1.0e-12 * std::fabs(M[0][0])) {
+        singular = true;
+        break;
+      }
+      if (pivot != c)
+        for (int k = 0; k <= n; k++) std::swap(aug[c][k], aug[pivot][k]);
+      for (int r = 0; r < n; r++) {
+        if (r == c) continue;
+        const double factor = aug[r][c] / aug[c][c];
+        for (int k = c; k <= n; k++) aug[r][k] -= factor * aug[c][k];
+      }
+    }
+    if (singular) {
+      reinit_density[i] = shepard;
+      continue;
+    }
+    double beta[4] = {0.0, 0.0, 0.0, 0.0};
+    for (int a = 0; a < n; a++) beta[a] = aug[a][n] / aug[a][a];
+    double rho_mls = mi * beta[0] * w0;
+    for (int jj = 0; jj < jnum; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      if (!solid_type[type[j]]) continue;
+      const double d[3] = {x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]};
+      const double rsq = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+      if (rsq >= support_sq) continue;
+      const double w = kernel.value(std::sqrt(rsq));
+      double wm = beta[0];
+      for (int a = 0; a < dim; a++) wm += beta[a + 1] * d[a];
+      rho_mls += atom_mass(j) * wm * w;
+    }
+    reinit_density[i] = (rho_mls > 0.0) ? rho_mls : shepard;
+  }
+  double *rho = atom->rho;
+  for (int ii = 0; ii < inum; ii++) {
+    const int i = ilist[ii];
+    if (solid_type[type[i]]) rho[i] = reinit_density[i];
+  }
+}
+
+/* ---------------------------------------------------------------------------------------------
+   pass 1: correction matrix, corrected velocity gradient, rates, XSPH; optionally advance
+------------------------------------------------------------------------------------------------ */
+
+void PairCSPMSolid::pass_gradients(const double *density, bool advance)
+{
+  double **x = atom->x;
+  double **vest = atom->vest;
+  int *type = atom->type;
+  double *rho = atom->rho;
+  double *drho = atom->drho;
+  const int dim = domain->dimension;
+  double **stress = fix->deviatoric_stress();
+  double **xsph = fix->xsph_velocity();
+  const double support_sq = kernel.support_radius() * kernel.support_radius();
+  const int inum = list->inum;
+  int *ilist = list->ilist;
+  int *numneigh = list->numneigh;
+  int **firstneigh = list->firstneigh;
+
+  for (int ii = 0; ii < inum; ii++) {
+    const int i = ilist[ii];
+    const int itype = type[i];
+    if (!solid_type[itype]) continue;
+    double A[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+    double B[3][3] = {{0.0}};
+    double xs[3] = {0.0, 0.0, 0.0};
+    const double rho_i = density[i];
+    const int *jlist = firstneigh[i];
+    const int jnum = numneigh[i];
+    for (int jj = 0; jj < jnum; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      if (!solid_type[type[j]]) continue;
+      const double d[3] = {x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]};
+      const double rsq = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+      if (rsq >= support_sq || rsq == 0.0) continue;
+      const double r = std::sqrt(rsq);
+      double w, dw;
+      kernel.value_and_derivative(r, w, dw);
+      const double mj = atom_mass(j);
+      const double vol_j = mj / density[j];
+      const double vfac = vol_j * dw / r;    // V_j W'/r ; grad_i W_ij = (W'/r) d
+      correction_add(A, vfac, d);
+      const double dv[3] = {vest[j][0] - vest[i][0], vest[j][1] - vest[i][1], vest[j][2] - vest[i][2]};
+      for (int a = 0; a < 3; a++)
+        for (int b = 0; b < 3; b++) B[a][b] += vfac * dv[a] * d[b];
+      const double xw = mj / (0.5 * (rho_i + density[j])) * w;
+      xs[0] += xw * dv[0];
+      xs[1] += xw * dv[1];
+      xs[2] += xw * dv[2];
+    }
+    double *ainv = correction_inverse[i];
+    if (use_correction) {
+      if (dim == 2) correction_inverse_2d(A, eig_floor, ainv);
+      else correction_inverse_3d(A, eig_floor, ainv);
+    } else {
+      set_identity(ainv);
+    }
+    double M[3][3];
+    sym_to_matrix(ainv, M);
+    double L[3][3];
+    for (int a = 0; a < 3; a++)
+      for (int b = 0; b < 3; b++) L[a][b] = B[a][0] * M[0][b] + B[a][1] * M[1][b] + B[a][2] * M[2][b];
+    if (dim == 2) {
+      L[0][2] = L[1][2] = L[2][0] = L[2][1] = L[2][2] = 0.0;
+      xs[2] = 0.0;
+    }
+    drho[i] = -rho[i] * (L[0][0] + L[1][1] + L[2][2]);
+    materials[itype].deviatoric_stress_rate(L, stress[i], stress_rate[i]);
+    xsph[i][0] = xsph_eps * xs[0];
+    xsph[i][1] = xsph_eps * xs[1];
+    xsph[i][2] = xsph_eps * xs[2];
+  }
+
+  if (!advance) return;
+  const double dt = update->dt;
+  double *rho_prev = fix->previous_density();
+  for (int ii = 0; ii < inum; ii++) {
+    const int i = ilist[ii];
+    if (!solid_type[type[i]]) continue;
+    rho_prev[i] = rho[i];
+    rho[i] += dt * drho[i];
+    for (int k = 0; k < 6; k++) stress[i][k] += dt * stress_rate[i][k];
+  }
+}
+
+/* ---------------------------------------------------------------------------------------------
+   sigma/rho^2 and artificial stress for owned and ghost atoms
+------------------------------------------------------------------------------------------------ */
+
+void PairCSPMSolid::prepare_stress()
+{
+  const int nall = atom->nlocal + atom->nghost;
+  int *type = atom->type;
+  double *rho = atom->rho;
+  double **stress = fix->deviatoric_stress();
+  const int dim = domain->dimension;
+  for (int i = 0; i < nall; i++) {
+    if (!solid_type[type[i]]) continue;
+    const double p = materials[type[i]].pressure(rho[i]);
+    double sigma[6];
+    for (int k = 0; k < 6; k++) sigma[k] = stress[i][k];
+    sigma[XX] -= p;
+    sigma[YY] -= p;
+    if (stress_state != StressState::PLANE_STRESS) sigma[ZZ] -= p;
+    for (int k = 0; k < 6; k++) total_stress[i][k] = sigma[k];
+    // sigma_i A_i^{-1} (row-major 3x3): the stress paired with the corrected gradient
+    double S[3][3], M[3][3];
+    sym_to_matrix(sigma, S);
+    sym_to_matrix(correction_inverse[i], M);
+    double *out = stress_correction[i];
+    for (int a = 0; a < 3; a++)
+      for (int b = 0; b < 3; b++) out[3 * a + b] = S[a][0] * M[0][b] + S[a][1] * M[1][b] + S[a][2] * M[2][b];
+    if (artstress_eps > 0.0)
+      artificial_stress(sigma, rho[i], artstress_eps, artstress_principal, dim, artificial[i]);
+  }
+}
+
+/* ---------------------------------------------------------------------------------------------
+   pass 2: forces
+------------------------------------------------------------------------------------------------ */
+
+void PairCSPMSolid::pass_forces()
+{
+  double **x = atom->x;
+  double **v = atom->v;
+  double **vest = atom->vest;
+  double **f = atom->f;
+  int *type = atom->type;
+  double *rho = atom->rho;
+  const double support_sq = kernel.support_radius() * kernel.support_radius();
+  const double h = kernel.smoothing_length();
+  const double eta_sq = 0.01 * h * h;
+  const bool viscous = (visc_alpha > 0.0 || visc_beta > 0.0);
+  const bool with_artstress = artstress_eps > 0.0;
+  const bool difference_form = (form == MomentumForm::DIFFERENCE);
+  const double inv_w_dx = 1.0 / kernel_at_spacing;
+  const int inum = list->inum;
+  int *ilist = list->ilist;
+  int *numneigh = list->numneigh;
+  int **firstneigh = list->firstneigh;
+
+  dt_stable_local = 1.0e300;
+  for (int ii = 0; ii < inum; ii++) {
+    const int i = ilist[ii];
+    const int itype = type[i];
+    if (!solid_type[itype]) continue;
+    const ElasticMaterial &mat_i = materials[itype];
+    const double *ainv_i = correction_inverse[i];
+    const double *sigma_i = total_stress[i];
+    const double *sc_i = stress_correction[i];
+    const double *art_i = artificial[i];
+    const double rho_i = rho[i];
+    double acc[3] = {0.0, 0.0, 0.0};
+    double phi_max = 0.0;
+    const int *jlist = firstneigh[i];
+    const int jnum = numneigh[i];
+    for (int jj = 0; jj < jnum; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      const int jtype = type[j];
+      if (!solid_type[jtype]) continue;
+      const double d[3] = {x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]};
+      const double rsq = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+      if (rsq >= support_sq || rsq == 0.0) continue;
+      const double r = std::sqrt(rsq);
+      double w, dw;
+      kernel.value_and_derivative(r, w, dw);
+      const double fac = dw / r;
+      const double grad[3] = {fac * d[0], fac * d[1], fac * d[2]};
+      double gi[3], gpair[3];
+      if (use_correction) {
+        double gj[3];
+        sym_apply(ainv_i, grad, gi);
+        sym_apply(correction_inverse[j], grad, gj);
+        gpair[0] = 0.5 * (gi[0] + gj[0]);
+        gpair[1] = 0.5 * (gi[1] + gj[1]);
+        gpair[2] = 0.5 * (gi[2] + gj[2]);
+      } else {
+        for (int k = 0; k < 3; k++) gi[k] = gpair[k] = grad[k];
+      }
+      const double mj = atom_mass(j);
+
+      const double rho_j = rho[j];
+      if (difference_form) {
+        // (1/rho_i) V_j (sigma_j - sigma_i) . A_i^{-1} grad_i W_ij
+        double dsig[6];
+        for (int k = 0; k < 6; k++) dsig[k] = total_stress[j][k] - sigma_i[k];
+        double dg[3];
+        sym_apply(dsig, gi, dg);
+        const double scale = mj / (rho_j * rho_i);
+        for (int k = 0; k < 3; k++) acc[k] += scale * dg[k];
+      } else {
+        // m_j/(rho_i rho_j) (sigma_i A_i^{-1} + sigma_j A_j^{-1}) grad_i W_ij: the adjoint of the
+        // corrected velocity gradient and continuity, so the elastic power balances exactly
+        const double *sc_j = stress_correction[j];
+        const double scale = mj / (rho_i * rho_j);
+        for (int a = 0; a < 3; a++)
+          acc[a] += scale *
+              ((sc_i[3 * a] + sc_j[3 * a]) * grad[0] + (sc_i[3 * a + 1] + sc_j[3 * a + 1]) * grad[1] +
+               (sc_i[3 * a + 2] + sc_j[3 * a + 2]) * grad[2]);
+      }
+
+      // dissipative and stabilising terms act on the pair gradient G_ij
+      double T[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+      bool any_pair_term = false;
+      if (viscous) {
+        const double dvdx = (vest[i][0] - vest[j][0]) * d[0] + (vest[i][1] - vest[j][1]) * d[1] +
+            (vest[i][2] - vest[j][2]) * d[2];
+        if (dvdx < 0.0) {
+          const double phi = h * dvdx / (rsq + eta_sq);
+          const double c_mean = 0.5 * (mat_i.bulk_sound_speed + materials[jtype].bulk_sound_speed);
+          const double rho_mean = 0.5 * (rho_i + rho_j);
+          const double visc = (-visc_alpha * c_mean * phi + visc_beta * phi * phi) / rho_mean;
+          T[XX] -= visc;
+          T[YY] -= visc;
+          T[ZZ] -= visc;
+          any_pair_term = true;
+          if (-phi > phi_max) phi_max = -phi;
+        }
+      }
+      if (with_artstress) {
+        const double *art_j = artificial[j];
+        const double fn = std::pow(w * inv_w_dx, artstress_exponent);
+        for (int k = 0; k < 6; k++) T[k] += (art_i[k] + art_j[k]) * fn;
+        any_pair_term = true;
+      }
+      if (any_pair_term) {
+        double tg[3];
+        sym_apply(T, gpair, tg);
+        for (int k = 0; k < 3; k++) acc[k] += mj * tg[k];
+      }
+    }
+    const double mi = atom_mass(i);
+    f[i][0] += mi * acc[0];
+    f[i][1] += mi * acc[1];
+    f[i][2] += mi * acc[2];
+
+    const double speed = std::sqrt(v[i][0] * v[i][0] + v[i][1] * v[i][1] + v[i][2] * v[i][2]);
+    const double signal = mat_i.longitudinal_speed + speed +
+        0.6 * (visc_alpha * mat_i.bulk_sound_speed + visc_beta * phi_max);
+    const double dt_i = cfl_number * h / signal;
+    if (dt_i < dt_stable_local) dt_stable_local = dt_i;
+  }
+}
+
+/* ---------------------------------------------------------------------------------------------
+   forward communication
+------------------------------------------------------------------------------------------------ */
+
+int PairCSPMSolid::pack_forward_comm(int n, int *list_send, double *buf, int /*pbc_flag*/, int * /*pbc*/)
+{
+  int m = 0;
+  if (comm_mode == CommMode::VOLUME_DENSITY) {
+    for (int k = 0; k < n; k++) buf[m++] = volume_density[list_send[k]];
+  } else if (comm_mode == CommMode::DENSITY) {
+    for (int k = 0; k < n; k++) buf[m++] = atom->rho[list_send[k]];
+  } else {
+    double **stress = fix->deviatoric_stress();
+    for (int k = 0; k < n; k++) {
+      const int j = list_send[k];
+      buf[m++] = atom->rho[j];
+      for (int c = 0; c < 6; c++) buf[m++] = stress[j][c];
+      for (int c = 0; c < 6; c++) buf[m++] = correction_inverse[j][c];
+    }
+  }
+  return m;
+}
+
+void PairCSPMSolid::unpack_forward_comm(int n, int first, double *buf)
+{
+  int m = 0;
+  const int last = first + n;
+  if (comm_mode == CommMode::VOLUME_DENSITY) {
+    for (int i = first; i < last; i++) volume_density[i] = buf[m++];
+  } else if (comm_mode == CommMode::DENSITY) {
+    for (int i = first; i < last; i++) atom->rho[i] = buf[m++];
+  } else {
+    double **stress = fix->deviatoric_stress();
+    for (int i = first; i < last; i++) {
+      atom->rho[i] = buf[m++];
+      for (int c = 0; c < 6; c++) stress[i][c] = buf[m++];
+      for (int c = 0; c < 6; c++) correction_inverse[i][c] = buf[m++];
+    }
+  }
+}
+
+/* ---------------------------------------------------------------------------------------------
+   restart: settings and per-type materials
+------------------------------------------------------------------------------------------------ */
+
+void PairCSPMSolid::write_restart_settings(FILE *fp)
+{
+  const double h = kernel.smoothing_length();
+  const int ints[7] = {form == MomentumForm::DIFFERENCE, artstress_principal, static_cast<int>(stress_state),
+                       plane_keyword_given, use_correction, reinit_every, static_cast<int>(reinit_method)};
+  const double reals[9] = {h, particle_spacing, visc_alpha, visc_beta, artstress_eps,
+                           artstress_exponent, xsph_eps, eig_floor, cfl_number};
+  fwrite(ints, sizeof(int), 7, fp);
+  fwrite(reals, sizeof(double), 9, fp);
+}
+
+void PairCSPMSolid::read_restart_settings(FILE *fp)
+{
+  int ints[7];
+  double reals[9];
+  if (comm->me == 0) {
+    utils::sfread(FLERR, ints, sizeof(int), 7, fp, nullptr, error);
+    utils::sfread(FLERR, reals, sizeof(double), 9, fp, nullptr, error);
+  }
+  MPI_Bcast(ints, 7, MPI_INT, 0, world);
+  MPI_Bcast(reals, 9, MPI_DOUBLE, 0, world);
+  form = ints[0] ? MomentumForm::DIFFERENCE : MomentumForm::SYMMETRIC;
+  artstress_principal = ints[1] != 0;
+  stress_state = static_cast<StressState>(ints[2]);
+  plane_keyword_given = ints[3] != 0;
+  use_correction = ints[4] != 0;
+  reinit_every = ints[5];
+  reinit_method = static_cast<DensityReinit>(ints[6]);
+  kernel.set(reals[0], domain->dimension);
+  particle_spacing = reals[1];
+  kernel_at_spacing = kernel.value(particle_spacing);
+  visc_alpha = reals[2];
+  visc_beta = reals[3];
+  artstress_eps = reals[4];
+  artstress_exponent = reals[5];
+  xsph_eps = reals[6];
+  eig_floor = reals[7];
+  cfl_number = reals[8];
+}
+
+void PairCSPMSolid::write_restart(FILE *fp)
+{
+  write_restart_settings(fp);
+  for (int t = 1; t <= atom->ntypes; t++) {
+    const int flag = solid_type[t];
+    fwrite(&flag, sizeof(int), 1, fp);
+    if (flag) {
+      const double values[3] = {materials[t].youngs_modulus, materials[t].poisson_ratio,
+                                materials[t].reference_density};
+      fwrite(values, sizeof(double), 3, fp);
+    }
+  }
+}
+
+void PairCSPMSolid::read_restart(FILE *fp)
+{
+  read_restart_settings(fp);
+  allocate();
+  for (int t = 1; t <= atom->ntypes; t++) {
+    int flag = 0;
+    if (comm->me == 0) utils::sfread(FLERR, &flag, sizeof(int), 1, fp, nullptr, error);
+    MPI_Bcast(&flag, 1, MPI_INT, 0, world);
+    if (!flag) continue;
+    double values[3];
+    if (comm->me == 0) utils::sfread(FLERR, values, sizeof(double), 3, fp, nullptr, error);
+    MPI_Bcast(values, 3, MPI_DOUBLE, 0, world);
+    materials[t] = ElasticMaterial::make(values[0], values[1], values[2], stress_state);
+    solid_type[t] = 1;
+    for (int j = t; j <= atom->ntypes; j++) setflag[t][j] = 1;
+  }
+}
+
+double PairCSPMSolid::memory_usage()
+{
+  return static_cast<double>(nmax_alloc) * (4 * 6 + 9 + 2) * sizeof(double);
+}
+
+}    // namespace icecspm

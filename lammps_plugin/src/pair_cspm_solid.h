@@ -1,0 +1,119 @@
+// SPDX-License-Identifier: GPL-2.0-only
+// icecspm: pair_style cspm/solid -- CSPM-corrected solid SPH (paper Eqs. 11-20).
+//
+// Per step (full neighbour list, every per-particle sum local, no reverse communication):
+//  pass 1: correction matrix A_i (Eq. 18-20, full matrix) and its regularised inverse, the
+//          corrected velocity gradient L_i = B_i A_i^{-1}, the density rate
+//          drho_i/dt = -rho_i tr(L_i) (continuity, Eq. 12), the Jaumann deviatoric stress rate
+//          (Hooke) and the XSPH velocity; then rho and s are advanced by dt (leapfrog: L uses
+//          the half-step velocity vest = v^{n+1/2} set by fix cspm/solid);
+//  comm:   forward communication of rho, s and A^{-1} to ghosts;
+//  pass 2: momentum (Eq. 12) in the conservative symmetric corrected form
+//            dv_i/dt = sum_j m_j/(rho_i rho_j) (sigma_i A_i^{-1} + sigma_j A_j^{-1}) grad_i W_ij
+//                      + sum_j m_j (-Pi_ij I + R_ij f_ij^n) G_ij,
+//            G_ij = (A_i^{-1} + A_j^{-1})/2 grad_i W_ij = -G_ji,
+//          (the stress term is the discrete adjoint of L_i and of the continuity equation, so
+//          the elastic power balances exactly; physics.md §2.4(b), SPHinXsys variant),
+//          or Chen's difference form; Monaghan viscosity Pi_ij (Eq. 14, with the sign fixed to
+//          -Pi for tension-positive stress) and Gray-Monaghan artificial stress R_ij (Eq. 13).
+// During setup (run start, restart) nothing is advanced: forces are recomputed from the stored
+// state with the same volumes and velocities as in the step that produced it, so a restarted
+// run continues exactly.
+
+#ifdef PAIR_CLASS
+#else
+
+#ifndef ICECSPM_PAIR_CSPM_SOLID_H
+#define ICECSPM_PAIR_CSPM_SOLID_H
+
+#include "kernel_quintic.h"
+#include "material_elastic.h"
+#include "pair.h"
+
+#include <vector>
+
+namespace icecspm {
+
+class FixCSPMSolid;
+
+class PairCSPMSolid : public LAMMPS_NS::Pair {
+ public:
+  enum class MomentumForm { SYMMETRIC, DIFFERENCE };
+  enum class DensityReinit { NONE, SHEPARD, MLS };
+
+  PairCSPMSolid(LAMMPS_NS::LAMMPS *);
+  ~PairCSPMSolid() override;
+
+  void compute(int, int) override;
+  void settings(int, char **) override;
+  void coeff(int, char **) override;
+  void init_style() override;
+  double init_one(int, int) override;
+  void write_restart(FILE *) override;
+  void read_restart(FILE *) override;
+  void write_restart_settings(FILE *) override;
+  void read_restart_settings(FILE *) override;
+  int pack_forward_comm(int, int *, double *, int, int *) override;
+  void unpack_forward_comm(int, int, double *) override;
+  double memory_usage() override;
+
+  // used by fix cspm/solid
+  bool is_solid_type(int type) const { return type >= 1 && type <= ntypes_alloc && solid_type[type]; }
+  const ElasticMaterial &material(int type) const { return materials[type]; }
+  double smoothing_length() const { return kernel.smoothing_length(); }
+  double local_stable_timestep() const { return dt_stable_local; }
+  double cfl() const { return cfl_number; }
+  void set_cfl(double c) { cfl_number = c; }
+
+ private:
+  enum class CommMode { VOLUME_DENSITY, DENSITY, STATE };
+
+  // settings
+  QuinticKernel kernel;
+  double particle_spacing = 0.0;
+  double kernel_at_spacing = 0.0;    // W(dx), for f_ij = W(r)/W(dx)
+  MomentumForm form = MomentumForm::SYMMETRIC;
+  double visc_alpha = 1.0, visc_beta = 1.0;
+  double artstress_eps = 0.3, artstress_exponent = 4.0;
+  bool artstress_principal = true;
+  double xsph_eps = 0.5;
+  StressState stress_state = StressState::THREE_D;
+  bool plane_keyword_given = false;
+  bool use_correction = true;
+  double eig_floor = 0.1;
+  int reinit_every = 0;
+  DensityReinit reinit_method = DensityReinit::NONE;
+  double cfl_number = 0.25;
+
+  // per type
+  int ntypes_alloc = 0;
+  std::vector<ElasticMaterial> materials;
+  std::vector<char> solid_type;
+
+  // per atom (local + ghost), pair-private work arrays
+  int nmax_alloc = 0;
+  double **correction_inverse = nullptr;    // A_i^{-1}, 6 comps
+  double **total_stress = nullptr;          // sigma_i = s_i - p_i I, 6 comps
+  double **stress_correction = nullptr;     // sigma_i A_i^{-1}, 3x3 row-major
+  double **artificial = nullptr;            // R_i, 6 comps
+  double **stress_rate = nullptr;           // ds_i/dt, 6 comps (local)
+  double *volume_density = nullptr;         // density used for V_j in pass 1
+  double *reinit_density = nullptr;         // new density from re-initialisation (local)
+
+  FixCSPMSolid *fix = nullptr;
+  CommMode comm_mode = CommMode::STATE;
+  double dt_stable_local = 0.0;
+
+  void allocate();
+  void grow_work_arrays();
+  void reinitialise_density(const double *density);
+  void pass_gradients(const double *density, bool advance);
+  void prepare_stress();
+  void pass_forces();
+  double atom_mass(int i) const;
+};
+
+}    // namespace icecspm
+
+#endif
+#endif

@@ -1,0 +1,64 @@
+// SPDX-License-Identifier: GPL-2.0-only
+// icecspm: registers every style of the plugin with LAMMPS. Refuses to register (with a clear
+// log line) when loaded into a LAMMPS other than the one it was compiled for, since LAMMPS
+// itself performs no ABI check.
+
+#include "plugin_abi.h"
+
+#include "fix_cspm_solid.h"
+#include "pair_cspm_solid.h"
+
+#include "lammps.h"
+#include "utils.h"
+
+#include <cstring>
+
+#ifndef ICECSPM_LAMMPS_VERSION
+#define ICECSPM_LAMMPS_VERSION "22 Jul 2025"
+#endif
+
+namespace icecspm {
+namespace {
+
+void *create_pair_cspm_solid(void *lmp)
+{
+  return new PairCSPMSolid(static_cast<LAMMPS_NS::LAMMPS *>(lmp));
+}
+
+void *create_fix_cspm_solid(void *lmp, int narg, char **arg)
+{
+  return new FixCSPMSolid(static_cast<LAMMPS_NS::LAMMPS *>(lmp), narg, arg);
+}
+
+}    // namespace
+}    // namespace icecspm
+
+extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
+{
+  auto *instance = static_cast<LAMMPS_NS::LAMMPS *>(lmp);
+  if (std::strcmp(instance->version, ICECSPM_LAMMPS_VERSION) != 0) {
+    LAMMPS_NS::utils::logmesg(instance,
+                              "icecspm: ERROR: plugin compiled for LAMMPS " ICECSPM_LAMMPS_VERSION
+                              " but loaded into LAMMPS {}; no icecspm style registered "
+                              "(reinstall icecspm against this LAMMPS)\n",
+                              instance->version);
+    return;
+  }
+  auto reg = reinterpret_cast<lammpsplugin_regfunc>(regfunc);
+  lammpsplugin_t plugin;
+  plugin.version = ICECSPM_LAMMPS_VERSION;
+  plugin.author = "icecspm developers";
+  plugin.handle = handle;
+
+  plugin.style = "pair";
+  plugin.name = "cspm/solid";
+  plugin.info = "CSPM-corrected solid SPH (icecspm)";
+  plugin.creator.v1 = &icecspm::create_pair_cspm_solid;
+  reg(&plugin, lmp);
+
+  plugin.style = "fix";
+  plugin.name = "cspm/solid";
+  plugin.info = "state and time integration of the CSPM solid (icecspm)";
+  plugin.creator.v2 = &icecspm::create_fix_cspm_solid;
+  reg(&plugin, lmp);
+}
