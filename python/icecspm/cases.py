@@ -1,0 +1,865 @@
+# SPDX-License-Identifier: GPL-2.0-only
+"""Case configurations of the elastic-solid validation (validation.md rows A, B, F).
+
+Each case is a frozen, typed dataclass validated on construction: a bad value raises
+:class:`~icecspm.errors.IcecspmError` naming the field and its accepted range.  Every field
+carries ``metadata["source"]`` saying where its value comes from (paper, physics.md, style
+default, or "numerical choice" with the reason), and it is written to ``case.json``.
+
+``case.render_deck(run_dir)`` writes ``data.lmp``, ``in.lmp`` and ``case.json`` into
+``run_dir`` and returns the deck path.  Cases and their CLI names: see :data:`CASES`.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import json
+import math
+import typing
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import ClassVar
+
+import numpy as np
+
+from . import analytic
+from .deck import FIX_ID, ParticleSet, dump_columns, fmt, write_data_file
+from .errors import IcecspmError
+
+__all__ = [
+    "RESOLUTIONS",
+    "CaseBase",
+    "PatchTest",
+    "MomentumBlock",
+    "BarWave",
+    "OscillatingPlate",
+    "Rings",
+    "ParallelBlock",
+    "CASES",
+    "make_case",
+    "parse_overrides",
+]
+
+RESOLUTIONS = ("quick", "paper")
+
+# Sources quoted by many fields.
+SRC_TABLE1 = "paper Table 1 (shared/data/paper_reference.json table1_level_ice)"
+SRC_STYLE = "style default of pair_style cspm/solid (docs/dev/style-syntax.md)"
+SRC_GRAY = "Gray, Monaghan & Swift 2001 via physics.md §9.1/§9.2 (PySPH examples)"
+
+
+def param(default, source: str, *, lo=None, hi=None, lo_open=False, hi_open=False, choices=None):
+    """A dataclass field with its provenance and accepted range (checked in __post_init__)."""
+    return field(
+        default=default,
+        metadata={
+            "source": source,
+            "lo": lo,
+            "hi": hi,
+            "lo_open": lo_open,
+            "hi_open": hi_open,
+            "choices": choices,
+        },
+    )
+
+
+def _range_text(md) -> str:
+    if md["choices"] is not None:
+        return "one of " + ", ".join(str(c) for c in md["choices"])
+    lo, hi = md["lo"], md["hi"]
+    left = "-inf" if lo is None else f"{lo}"
+    right = "inf" if hi is None else f"{hi}"
+    lb = "(" if (lo is None or md["lo_open"]) else "["
+    rb = ")" if (hi is None or md["hi_open"]) else "]"
+    return f"{lb}{left}, {right}{rb}"
+
+
+@dataclass(frozen=True)
+class CaseBase:
+    """Common fields and machinery; subclasses define the geometry and the deck body."""
+
+    NAME: ClassVar[str] = ""
+    #: per-resolution field values (override the field defaults)
+    RESOLUTION_DEFAULTS: ClassVar[dict] = {"quick": {}, "paper": {}}
+
+    resolution: str = param("quick", "CLI --resolution", choices=RESOLUTIONS)
+
+    # ------------------------------------------------------------------ validation
+    def __post_init__(self):
+        hints = typing.get_type_hints(type(self))
+        for f in dataclasses.fields(self):
+            val = getattr(self, f.name)
+            want = hints.get(f.name)
+            md = f.metadata
+            where = f"{self.NAME or type(self).__name__}: {f.name}"
+            if want is float:
+                if isinstance(val, bool) or not isinstance(val, (int, float)):
+                    raise IcecspmError(f"{where} must be a number, got {val!r}")
+                if not math.isfinite(val):
+                    raise IcecspmError(f"{where} must be finite, got {val!r}")
+                object.__setattr__(self, f.name, float(val))
+            elif want is int:
+                if isinstance(val, bool) or not isinstance(val, int):
+                    raise IcecspmError(f"{where} must be an integer, got {val!r}")
+            elif want is str:
+                if not isinstance(val, str):
+                    raise IcecspmError(f"{where} must be a string, got {val!r}")
+            if not md:
+                continue
+            if md["choices"] is not None and val not in md["choices"]:
+                raise IcecspmError(f"{where} = {val!r} not accepted; accepted: {_range_text(md)}")
+            lo, hi = md["lo"], md["hi"]
+            bad = (
+                (lo is not None and (val <= lo if md["lo_open"] else val < lo))
+                or (hi is not None and (val >= hi if md["hi_open"] else val > hi))
+            )
+            if bad:
+                raise IcecspmError(f"{where} = {val!r} out of range; accepted: {_range_text(md)}")
+        self.check()
+
+    def check(self) -> None:
+        """Cross-field checks (subclasses)."""
+
+    # ------------------------------------------------------------------ construction
+    @classmethod
+    def for_resolution(cls, resolution: str = "quick", **overrides):
+        if resolution not in RESOLUTIONS:
+            raise IcecspmError(
+                f"resolution = {resolution!r} not accepted; accepted: {', '.join(RESOLUTIONS)}"
+            )
+        kw = dict(cls.RESOLUTION_DEFAULTS.get(resolution, {}))
+        kw.update(overrides)
+        return cls(resolution=resolution, **kw)
+
+    def replace(self, **changes):
+        return dataclasses.replace(self, **changes)
+
+    # ------------------------------------------------------------------ description
+    def to_dict(self) -> dict:
+        params = {}
+        for f in dataclasses.fields(self):
+            params[f.name] = {"value": getattr(self, f.name), "source": f.metadata.get("source", "")}
+        return {"case": self.NAME, "class": type(self).__name__, "parameters": params,
+                "derived": self.derived()}
+
+    def derived(self) -> dict:
+        """Derived numbers written to case.json (dt, steps, reference values...)."""
+        return {}
+
+    # ------------------------------------------------------------------ output
+    @property
+    def total_steps(self) -> int:
+        raise NotImplementedError
+
+    def render_deck(self, run_dir) -> Path:
+        """Write data.lmp, in.lmp and case.json into run_dir; return the deck path."""
+        run_dir = Path(run_dir)
+        run_dir.mkdir(parents=True, exist_ok=True)
+        files = self.write_inputs(run_dir)
+        (run_dir / "case.json").write_text(json.dumps(self.to_dict(), indent=2, default=float) + "\n")
+        return files
+
+    def write_inputs(self, run_dir: Path) -> Path:
+        raise NotImplementedError
+
+
+# ====================================================================== solid base
+@dataclass(frozen=True)
+class SolidCase(CaseBase):
+    """A body of ``pair_style cspm/solid`` particles on a lattice of spacing dx."""
+
+    E: float = param(4.0e9, SRC_TABLE1 + ": E_Pa", lo=0.0, lo_open=True)
+    nu: float = param(0.3, SRC_TABLE1 + ": nu", lo=-1.0, hi=0.5, lo_open=True, hi_open=True)
+    rho0: float = param(917.0, SRC_TABLE1 + ": rho_ice", lo=0.0, lo_open=True)
+    dx: float = param(0.01, "numerical choice (lattice spacing)", lo=0.0, lo_open=True)
+    h_over_dx: float = param(1.2, SRC_TABLE1 + ": h_over_dx", lo=0.5, hi=3.0)
+    alpha: float = param(1.0, SRC_STYLE + " (Gray et al. 2001 value)", lo=0.0)
+    beta: float = param(1.0, SRC_STYLE + " (Gray et al. 2001 value)", lo=0.0)
+    eps_r: float = param(0.3, SRC_STYLE + " (Gray et al. 2001 value)", lo=0.0)
+    n_as: float = param(4.0, SRC_STYLE + " (Gray et al. 2001 value)", lo=0.0, lo_open=True)
+    as_frame: str = param("principal", SRC_STYLE + "; physics.md §3.5",
+                          choices=("principal", "component"))
+    xsph: float = param(0.5, SRC_STYLE + " (Monaghan 1989 value)", lo=0.0, hi=1.0)
+    correction: str = param("cspm", SRC_STYLE, choices=("cspm", "none"))
+    form: str = param("symmetric", SRC_STYLE + "; physics.md §2.4(b)",
+                      choices=("symmetric", "difference"))
+    plane: str = param("strain", SRC_STYLE + "; physics.md §3.3", choices=("strain", "stress"))
+    cfl: float = param(0.25, "style default of fix cspm/solid cfl", lo=0.0, hi=1.0, lo_open=True)
+    dt_factor: float = param(0.8, "numerical choice: dt = dt_factor x stable estimate (lead's brief)",
+                             lo=0.0, hi=1.0, lo_open=True)
+
+    DIM: ClassVar[int] = 2
+
+    @property
+    def dim(self) -> int:
+        return self.DIM
+
+    @property
+    def h(self) -> float:
+        return self.h_over_dx * self.dx
+
+    @property
+    def c0(self) -> float:
+        return analytic.c0(self.E, self.nu, self.rho0)
+
+    def vmax_estimate(self) -> tuple[float, float]:
+        """(max |v|, max |phi|) expected in the run, for the time-step estimate."""
+        return 0.0, 0.0
+
+    @property
+    def dt(self) -> float:
+        vmax, phimax = self.vmax_estimate()
+        return self.dt_factor * analytic.stable_dt(
+            self.h, self.E, self.nu, self.rho0, self.alpha, self.beta, vmax, phimax, self.cfl
+        )
+
+    @property
+    def mass(self) -> float:
+        return self.rho0 * self.dx**self.dim
+
+    def derived(self) -> dict:
+        return {"h": self.h, "dt": self.dt, "total_steps": self.total_steps, "mass": self.mass,
+                "c0": self.c0, "c_p": analytic.c_p(self.E, self.nu, self.rho0)}
+
+    # ---- deck pieces
+    def boundary(self) -> str:
+        return "f f p" if self.dim == 2 else "f f f"
+
+    def pair_line(self) -> str:
+        s = (
+            f"pair_style cspm/solid {fmt(self.h)} {fmt(self.dx)} form {self.form}"
+            f" viscosity {fmt(self.alpha)} {fmt(self.beta)}"
+            f" artstress {fmt(self.eps_r)} {fmt(self.n_as)} {self.as_frame}"
+            f" xsph {fmt(self.xsph)} correction {self.correction}"
+        )
+        if self.dim == 2:
+            s += f" plane {self.plane}"
+        return s
+
+    def header(self, title: str) -> list[str]:
+        return [
+            f"# icecspm case '{self.NAME}' ({title}), resolution {self.resolution}",
+            "# generated by icecspm.cases; parameters and sources in case.json",
+            "# run by hand in this directory: lmp -in in.lmp",
+            "units si",
+            f"dimension {self.dim}",
+            f"boundary {self.boundary()}",
+            "atom_style sph",
+            "atom_modify map array",
+        ]
+
+    def styles(self, integrated_group: str = "all") -> list[str]:
+        skin = 0.3 * self.h
+        return [
+            self.pair_line(),
+            f"pair_coeff * * {fmt(self.E)} {fmt(self.nu)} {fmt(self.rho0)}",
+            f"neighbor {fmt(skin)} bin",
+            "neigh_modify every 1 delay 0 check yes",
+            f"fix {FIX_ID} {integrated_group} cspm/solid cfl {fmt(self.cfl)}",
+            f"timestep {fmt(self.dt)}",
+        ]
+
+    def thermo(self, every: int, extra: str = "") -> list[str]:
+        f = FIX_ID
+        return [
+            f"thermo_style custom step time f_{f}[1] f_{f}[2] f_{f}[3] f_{f}[4]{extra}",
+            "thermo_modify norm no format float %.10g",
+            f"thermo {max(1, int(every))}",
+        ]
+
+    def lattice_box(self, nx: int, ny: int, nz: int = 1):
+        """Regular lattice positions (i + 1/2) dx, shape (nx*ny*nz, 3), z = 0 in 2D."""
+        dx = self.dx
+        ii = (np.arange(nx) + 0.5) * dx
+        jj = (np.arange(ny) + 0.5) * dx
+        if self.dim == 2:
+            X, Y = np.meshgrid(ii, jj, indexing="ij")
+            return np.column_stack([X.ravel(), Y.ravel(), np.zeros(X.size)])
+        kk = (np.arange(nz) + 0.5) * dx
+        X, Y, Z = np.meshgrid(ii, jj, kk, indexing="ij")
+        return np.column_stack([X.ravel(), Y.ravel(), Z.ravel()])
+
+    def box_around(self, x: np.ndarray, margin: float):
+        lo = x.min(axis=0) - margin
+        hi = x.max(axis=0) + margin
+        if self.dim == 2:
+            lo[2], hi[2] = -0.5 * self.dx, 0.5 * self.dx
+        return lo, hi
+
+    def particles(self) -> ParticleSet:
+        raise NotImplementedError
+
+    def body(self, ps: ParticleSet) -> list[str]:
+        raise NotImplementedError
+
+    def write_inputs(self, run_dir: Path) -> Path:
+        ps = self.particles()
+        write_data_file(run_dir / "data.lmp", ps, f"icecspm {self.NAME}")
+        lines = self.body(ps)
+        deck = run_dir / "in.lmp"
+        deck.write_text("\n".join(lines) + "\n")
+        return deck
+
+
+def _perturbed_block(case: SolidCase, nx: int, ny: int, perturb: float, seed: int):
+    x = case.lattice_box(nx, ny)
+    rng = np.random.default_rng(seed)
+    d = rng.uniform(-perturb * case.dx, perturb * case.dx, size=x.shape)
+    d[:, 2] = 0.0
+    return x + d, rng
+
+
+# ====================================================================== A: patch test
+#: fixed non-symmetric velocity gradient of the patch test (shape only; scaled by g0)
+PATCH_GRADIENT = ((0.3, 0.7), (-0.2, -0.5))
+
+
+@dataclass(frozen=True)
+class PatchTest(SolidCase):
+    """One step of a linear velocity field v = g0 M x on a perturbed 2D lattice.
+
+    Checks that the deviatoric stress after one step equals dt 2G dev(sym(g0 M)) on interior
+    and free-surface particles (validation.md A, physics.md §9.7).  Viscosity, artificial
+    stress and XSPH are off so that a_0 = 0 exactly (rho = rho0, s = 0 at step 0).
+    """
+
+    NAME: ClassVar[str] = "patch-test"
+
+    nx: int = param(20, "numerical choice: 20x20 lattice (>= 6 interior layers)", lo=8)
+    ny: int = param(20, "numerical choice", lo=8)
+    perturb: float = param(0.2, "validation.md A: lattice perturbed by +-0.2 dx", lo=0.0, hi=0.4)
+    seed: int = param(12345, "numerical choice (fixed RNG seed for reproducibility)", lo=0)
+    gdt: float = param(1e-12, "numerical choice: dt*g0 so that L at x_n and x_{n+1} agree to "
+                       "1e-12 (the reference is then independent of the stage where L is "
+                       "evaluated)", lo=0.0, hi=1e-9, lo_open=True)
+    alpha: float = param(0.0, "patch test: viscosity off so a_0 = 0 (lead's brief)", lo=0.0)
+    beta: float = param(0.0, "patch test: viscosity off so a_0 = 0 (lead's brief)", lo=0.0)
+    eps_r: float = param(0.0, "patch test: artificial stress off (lead's brief)", lo=0.0)
+    xsph: float = param(0.0, "patch test: XSPH off, x advances with v (lead's brief)", lo=0.0, hi=1.0)
+
+    @property
+    def g0(self) -> float:
+        return self.gdt / self.dt
+
+    @property
+    def gradient(self) -> np.ndarray:
+        """The 3x3 velocity gradient G = g0 M (z row/column zero)."""
+        g = np.zeros((3, 3))
+        g[:2, :2] = np.array(PATCH_GRADIENT) * self.g0
+        return g
+
+    @property
+    def total_steps(self) -> int:
+        return 1
+
+    def reference_stress(self) -> np.ndarray:
+        """s_1 = dt 2G dev(D), D = sym(G), 3D trace (plane strain, D_zz = 0) -> 3x3."""
+        G = analytic.shear_modulus(self.E, self.nu)
+        D = 0.5 * (self.gradient + self.gradient.T)
+        if self.plane == "stress":
+            raise IcecspmError("patch-test reference is implemented for plane strain only")
+        dev = D - np.trace(D) / 3.0 * np.eye(3)
+        return self.dt * 2.0 * G * dev
+
+    def check(self):
+        if self.plane != "strain":
+            raise IcecspmError("patch-test: plane = 'stress' not supported; accepted: strain")
+
+    def particles(self) -> ParticleSet:
+        x, _ = _perturbed_block(self, self.nx, self.ny, self.perturb, self.seed)
+        v = x @ self.gradient.T
+        lo, hi = self.box_around(x, 4.0 * self.h)
+        n = len(x)
+        layer = np.minimum.reduce(
+            [np.arange(n) // self.ny, self.nx - 1 - np.arange(n) // self.ny,
+             np.arange(n) % self.ny, self.ny - 1 - np.arange(n) % self.ny]
+        )
+        return ParticleSet(x=x, v=v, types=np.ones(n, int), rho=np.full(n, self.rho0),
+                           masses={1: self.mass}, box_lo=lo, box_hi=hi,
+                           info={"layer": layer})
+
+    def derived(self) -> dict:
+        d = super().derived()
+        d.update({"g0": self.g0, "gradient": self.gradient.tolist(),
+                  "reference_stress": self.reference_stress().tolist()})
+        return d
+
+    def body(self, ps):
+        return (
+            self.header("CSPM patch test, one step")
+            + ["read_data data.lmp"]
+            + self.styles("all")
+            + self.thermo(1)
+            + [f"dump d all custom 1 dump.patch {dump_columns()}",
+               "dump_modify d sort id format float %.17g",
+               "run 1"]
+        )
+
+
+# ====================================================================== A: momentum
+@dataclass(frozen=True)
+class MomentumBlock(SolidCase):
+    """Perturbed elastic block with random velocities: total linear momentum over the run
+    (validation.md A, last row).  All dissipation terms at their style defaults."""
+
+    NAME: ClassVar[str] = "momentum"
+
+    nx: int = param(16, "numerical choice", lo=4)
+    ny: int = param(16, "numerical choice", lo=4)
+    perturb: float = param(0.2, "validation.md A: +-0.2 dx", lo=0.0, hi=0.4)
+    seed: int = param(2024, "numerical choice (fixed RNG seed)", lo=0)
+    v_rand: float = param(1e-4, "numerical choice: random velocity amplitude / c0 (small strain)",
+                          lo=0.0, hi=0.05)
+    steps: int = param(1000, "validation.md A: 1000 steps", lo=1)
+    out_every: int = param(10, "numerical choice: momentum sampling interval [steps]", lo=1)
+
+    def vmax_estimate(self):
+        v = self.v_rand * self.c0 * math.sqrt(3.0)
+        return v, self.h * 2 * v / self.dx
+
+    @property
+    def total_steps(self) -> int:
+        return self.steps
+
+    def particles(self) -> ParticleSet:
+        x, rng = _perturbed_block(self, self.nx, self.ny, self.perturb, self.seed)
+        v = rng.uniform(-1.0, 1.0, size=x.shape) * self.v_rand * self.c0
+        v[:, 2] = 0.0
+        lo, hi = self.box_around(x, 0.5 * self.nx * self.dx)
+        n = len(x)
+        return ParticleSet(x=x, v=v, types=np.ones(n, int), rho=np.full(n, self.rho0),
+                           masses={1: self.mass}, box_lo=lo, box_hi=hi)
+
+    def body(self, ps):
+        return (
+            self.header("linear momentum conservation")
+            + ["read_data data.lmp"]
+            + self.styles("all")
+            + [
+                "variable mvx atom mass*vx",
+                "variable mvy atom mass*vy",
+                "variable mvz atom mass*vz",
+                "variable mabs atom mass*sqrt(vx*vx+vy*vy+vz*vz)",
+                "compute mom all reduce sum v_mvx v_mvy v_mvz v_mabs",
+                f"fix mom all ave/time {self.out_every} 1 {self.out_every} c_mom[1] c_mom[2] "
+                "c_mom[3] c_mom[4] file momentum.dat format ' %.17g'",
+            ]
+            + self.thermo(max(1, self.steps // 20), " c_mom[1] c_mom[2]")
+            + [f"run {self.steps}"]
+        )
+
+
+# ====================================================================== B: bar wave
+BAR_GEOMETRIES = ("plane-strain", "plane-stress", "3d")
+
+
+@dataclass(frozen=True)
+class BarWave(SolidCase):
+    """Free-free bar in its fundamental longitudinal mode v_x = V cos(pi x / L).
+
+    plane-strain strip -> c_strip = sqrt(E/(rho(1-nu^2))) (S0 plate mode),
+    plane-stress strip -> c_bar = sqrt(E/rho) (uniaxial stress),
+    3d column periodic in y, z -> c_p (uniaxial strain).  Period T = 2L/c (physics.md §9.3).
+    """
+
+    NAME: ClassVar[str] = "bar-wave"
+    RESOLUTION_DEFAULTS: ClassVar[dict] = {
+        "quick": {"n_thick": 6, "aspect": 20.0},
+        "paper": {"n_thick": 10, "aspect": 20.0},
+    }
+
+    geometry: str = param("plane-strain", "case variant", choices=BAR_GEOMETRIES)
+    n_thick: int = param(6, "lead's brief: ~6 particles through the thickness", lo=3)
+    aspect: float = param(20.0, "lead's brief: L/H >= 20 (thin strip, dispersion < 1e-3)",
+                          lo=2.0)
+    v_over_c: float = param(1e-4, "numerical choice: V / c (small-amplitude, linear)",
+                            lo=0.0, hi=0.01, lo_open=True)
+    n_periods: float = param(3.0, "numerical choice: run length in analytic periods", lo=1.0)
+    out_every: int = param(5, "numerical choice: sampling interval [steps]", lo=1)
+
+    @property
+    def dim(self) -> int:
+        return 3 if self.geometry == "3d" else 2
+
+    def check(self):
+        if self.geometry == "plane-stress" and self.plane != "stress":
+            object.__setattr__(self, "plane", "stress")
+        if self.geometry == "plane-strain" and self.plane != "strain":
+            object.__setattr__(self, "plane", "strain")
+
+    @property
+    def n_length(self) -> int:
+        return int(round(self.aspect * self.n_thick))
+
+    @property
+    def length(self) -> float:
+        """Bar length L = n_length dx (the particles' volumes tile [0, L])."""
+        return self.n_length * self.dx
+
+    def wave_speed(self) -> tuple[float, str]:
+        if self.geometry == "plane-strain":
+            return analytic.c_strip(self.E, self.nu, self.rho0), "c_strip = sqrt(E/(rho(1-nu^2)))"
+        if self.geometry == "plane-stress":
+            return analytic.c_bar(self.E, self.nu, self.rho0), "c_bar = sqrt(E/rho)"
+        return analytic.c_p(self.E, self.nu, self.rho0), "c_p = sqrt((K+4G/3)/rho)"
+
+    def reference_period(self) -> float:
+        return analytic.free_free_bar_period(self.length, self.wave_speed()[0])
+
+    @property
+    def amplitude(self) -> float:
+        return self.v_over_c * self.wave_speed()[0]
+
+    def vmax_estimate(self):
+        return self.amplitude, self.h * self.amplitude * math.pi / self.length
+
+    @property
+    def total_steps(self) -> int:
+        return int(math.ceil(self.n_periods * self.reference_period() / self.dt))
+
+    def boundary(self) -> str:
+        return "f p p" if self.geometry == "3d" else "f f p"
+
+    def particles(self) -> ParticleSet:
+        nt = self.n_thick
+        x = self.lattice_box(self.n_length, nt, nt)
+        v = np.zeros_like(x)
+        v[:, 0] = self.amplitude * analytic.free_free_bar_mode(x[:, 0], self.length)
+        margin = 0.1 * self.length
+        lo, hi = self.box_around(x, margin)
+        if self.geometry == "3d":
+            lo[1:], hi[1:] = 0.0, nt * self.dx  # periodic cross-section, exactly nt layers
+        n = len(x)
+        return ParticleSet(x=x, v=v, types=np.ones(n, int), rho=np.full(n, self.rho0),
+                           masses={1: self.mass}, box_lo=lo, box_hi=hi)
+
+    def derived(self) -> dict:
+        d = super().derived()
+        c, what = self.wave_speed()
+        d.update({"length": self.length, "n_length": self.n_length, "wave_speed": c,
+                  "wave_speed_formula": what, "reference_period": self.reference_period(),
+                  "amplitude": self.amplitude})
+        return d
+
+    def body(self, ps):
+        L = self.length
+        e = self.out_every
+        return (
+            self.header(f"free-free bar, {self.geometry}")
+            + ["read_data data.lmp"]
+            + self.styles("all")
+            + [
+                "fix x0 all store/state 0 x",
+                f"variable mode atom mass*vx*cos(PI*f_x0/{fmt(L)})",
+                f"variable norm atom mass*cos(PI*f_x0/{fmt(L)})^2",
+                "compute mode all reduce sum v_mode v_norm",
+                "variable amp equal c_mode[1]/c_mode[2]",
+                "variable t equal time",
+                f"fix hist all ave/time {e} 1 {e} v_t v_amp f_{FIX_ID}[1] f_{FIX_ID}[2] "
+                f"f_{FIX_ID}[3] file history.dat format ' %.17g'",
+            ]
+            + self.thermo(max(1, self.total_steps // 50), " v_amp")
+            + [f"run {self.total_steps}"]
+        )
+
+
+# ====================================================================== B: oscillating plate
+@dataclass(frozen=True)
+class OscillatingPlate(SolidCase):
+    """Gray, Monaghan & Swift (2001) cantilever plate, plane strain (physics.md §9.1).
+
+    Free part 0 < x < L (type 1, integrated), clamp -L/4 < x < 0 (type 2, same material,
+    not in the fix group: zero velocity, still carries stress).
+    """
+
+    NAME: ClassVar[str] = "oscillating-plate"
+    RESOLUTION_DEFAULTS: ClassVar[dict] = {"quick": {"dx": 0.004}, "paper": {"dx": 0.002}}
+
+    E: float = param(2.0e6, SRC_GRAY, lo=0.0, lo_open=True)
+    nu: float = param(0.3975, SRC_GRAY, lo=-1.0, hi=0.5, lo_open=True, hi_open=True)
+    rho0: float = param(1000.0, SRC_GRAY, lo=0.0, lo_open=True)
+    length: float = param(0.2, SRC_GRAY + ": L", lo=0.0, lo_open=True)
+    thickness: float = param(0.02, SRC_GRAY + ": H", lo=0.0, lo_open=True)
+    clamp_fraction: float = param(0.25, SRC_GRAY + ": clamped over L/4 inside the wall",
+                                  lo=0.0, hi=1.0, lo_open=True)
+    vf: float = param(0.01, "physics.md §9.1: V_f <= 0.01 for the linear check", lo=0.0,
+                      hi=0.05, lo_open=True)
+    dx: float = param(0.004, "lead's brief: quick 0.004 (5 through H), paper 0.002 (Gray)",
+                      lo=0.0, lo_open=True)
+    n_periods: float = param(5.25, "validation.md B: >= 5 periods (+1/4 for the last crossing)",
+                             lo=1.0)
+    out_every: int = param(20, "numerical choice: sampling interval [steps]", lo=1)
+
+    def check(self):
+        if self.plane != "strain":
+            raise IcecspmError("oscillating-plate: plane must be 'strain' (Gray's plate); "
+                               "accepted: strain")
+        n = self.thickness / self.dx
+        if abs(n - round(n)) > 1e-6 or round(n) < 2:
+            raise IcecspmError(f"oscillating-plate: dx = {self.dx} must divide thickness "
+                               f"{self.thickness} into >= 2 layers")
+
+    @property
+    def reference_period(self) -> float:
+        return analytic.cantilever_period(self.E, self.nu, self.rho0, self.length,
+                                          self.thickness, plane_strain=True)
+
+    def vmax_estimate(self):
+        v = self.vf * self.c0
+        return v, self.h * v / self.dx
+
+    @property
+    def total_steps(self) -> int:
+        return int(math.ceil(self.n_periods * self.reference_period / self.dt))
+
+    def particles(self) -> ParticleSet:
+        dx = self.dx
+        nfree = int(round(self.length / dx))
+        nclamp = int(round(self.clamp_fraction * self.length / dx))
+        ny = int(round(self.thickness / dx))
+        xs = np.concatenate([-(np.arange(nclamp)[::-1] + 0.5) * dx, (np.arange(nfree) + 0.5) * dx])
+        ys = (np.arange(ny) + 0.5) * dx - 0.5 * self.thickness
+        X, Y = np.meshgrid(xs, ys, indexing="ij")
+        x = np.column_stack([X.ravel(), Y.ravel(), np.zeros(X.size)])
+        v = np.zeros_like(x)
+        v[:, 1] = analytic.cantilever_velocity(x[:, 0], self.length, self.vf, self.c0)
+        types = np.where(x[:, 0] > 0.0, 1, 2)
+        margin = 0.5 * self.length
+        lo, hi = self.box_around(x, margin)
+        tip = np.flatnonzero(np.isclose(x[:, 0], xs.max())) + 1
+        return ParticleSet(x=x, v=v, types=types, rho=np.full(len(x), self.rho0),
+                           masses={1: self.mass, 2: self.mass}, box_lo=lo, box_hi=hi,
+                           info={"tip_ids": tip})
+
+    def derived(self) -> dict:
+        d = super().derived()
+        d.update({"reference_period": self.reference_period,
+                  "reference_period_plane_stress_E": analytic.cantilever_period(
+                      self.E, self.nu, self.rho0, self.length, self.thickness, False),
+                  "tip_amplitude_linear": self.vf * self.c0 / (2 * math.pi / self.reference_period)})
+        return d
+
+    def body(self, ps):
+        tip = ps.info["tip_ids"]
+        e = self.out_every
+        f = FIX_ID
+        return (
+            self.header("oscillating cantilever plate")
+            + ["read_data data.lmp",
+               "group free type 1",
+               "group clamp type 2",
+               f"group tip id {' '.join(str(i) for i in tip)}"]
+            + self.styles("free")
+            + [
+                "variable t equal time",
+                "variable tipy equal xcm(tip,y)",
+                f"fix hist all ave/time {e} 1 {e} v_t v_tipy f_{f}[1] f_{f}[2] f_{f}[3] "
+                "file history.dat format ' %.17g'",
+            ]
+            + self.thermo(max(1, self.total_steps // 100), " v_tipy")
+            + [f"dump d all custom {max(1, self.total_steps // 20)} dump.plate {dump_columns()}",
+               "dump_modify d sort id",
+               f"run {self.total_steps}"]
+        )
+
+
+# ====================================================================== B: rings
+@dataclass(frozen=True)
+class Rings(SolidCase):
+    """Two colliding rubber rings (Swegle 1994; Gray et al. 2001; physics.md §9.2)."""
+
+    NAME: ClassVar[str] = "rings"
+    RESOLUTION_DEFAULTS: ClassVar[dict] = {"quick": {"dx": 0.001}, "paper": {"dx": 0.0005}}
+
+    E: float = param(1.0e7, SRC_GRAY, lo=0.0, lo_open=True)
+    nu: float = param(0.3975, SRC_GRAY, lo=-1.0, hi=0.5, lo_open=True, hi_open=True)
+    rho0: float = param(1.0, SRC_GRAY, lo=0.0, lo_open=True)
+    r_inner: float = param(0.03, SRC_GRAY, lo=0.0, lo_open=True)
+    r_outer: float = param(0.04, SRC_GRAY, lo=0.0, lo_open=True)
+    centre: float = param(0.041, SRC_GRAY + ": centres at +-0.041 m", lo=0.0, lo_open=True)
+    u_over_c0: float = param(0.059, SRC_GRAY + ": each ring at 0.059 c0", lo=0.0, hi=0.2)
+    t_final: float = param(5e-5, SRC_GRAY + ": t_f = 5e-5 s (PySPH rings.py)", lo=0.0,
+                           lo_open=True)
+    dx: float = param(0.001, "lead's brief: quick 0.001, paper 0.0005 (Gray/PySPH)", lo=0.0,
+                      lo_open=True)
+    n_frames: int = param(10, "numerical choice: dumps over the run", lo=1)
+    out_every: int = param(10, "numerical choice: sampling interval [steps]", lo=1)
+
+    def check(self):
+        if self.r_inner >= self.r_outer:
+            raise IcecspmError(f"rings: r_inner = {self.r_inner} must be < r_outer = {self.r_outer}")
+
+    @property
+    def speed(self) -> float:
+        return self.u_over_c0 * self.c0
+
+    def vmax_estimate(self):
+        # |v| up to the impact speed; |phi| <= h |v_ij| / r with v_ij up to 2u at r ~ dx
+        return self.speed, self.h * 2.0 * self.speed / self.dx
+
+    @property
+    def total_steps(self) -> int:
+        return int(math.ceil(self.t_final / self.dt))
+
+    def particles(self) -> ParticleSet:
+        n = int(math.ceil(self.r_outer / self.dx))
+        g = (np.arange(-n, n) + 0.5) * self.dx
+        X, Y = np.meshgrid(g, g, indexing="ij")
+        d2 = X**2 + Y**2
+        keep = (d2 >= self.r_inner**2) & (d2 < self.r_outer**2)
+        xr, yr = X[keep], Y[keep]
+        nring = len(xr)
+        x = np.column_stack([np.concatenate([xr - self.centre, xr + self.centre]),
+                             np.concatenate([yr, yr]), np.zeros(2 * nring)])
+        v = np.zeros_like(x)
+        v[:nring, 0] = self.speed
+        v[nring:, 0] = -self.speed
+        margin = 0.6 * self.r_outer
+        lo, hi = self.box_around(x, margin)
+        return ParticleSet(x=x, v=v, types=np.ones(len(x), int), rho=np.full(len(x), self.rho0),
+                           masses={1: self.mass}, box_lo=lo, box_hi=hi,
+                           info={"n_ring": nring})
+
+    def derived(self) -> dict:
+        d = super().derived()
+        d.update({"speed": self.speed, "n_per_ring": self.particles().info["n_ring"]})
+        return d
+
+    def body(self, ps):
+        n1 = ps.info["n_ring"]
+        e = self.out_every
+        f = FIX_ID
+        return (
+            self.header(f"colliding rings, eps_r = {self.eps_r}")
+            + ["read_data data.lmp",
+               f"group ring1 id 1:{n1}",
+               f"group ring2 id {n1 + 1}:{2 * n1}"]
+            + self.styles("all")
+            + [
+                "variable t equal time",
+                "variable v1 equal vcm(ring1,x)",
+                "variable v2 equal vcm(ring2,x)",
+                f"fix hist all ave/time {e} 1 {e} v_t v_v1 v_v2 f_{f}[1] f_{f}[2] f_{f}[3] "
+                "file history.dat format ' %.17g'",
+            ]
+            + self.thermo(max(1, self.total_steps // 50), " v_v1 v_v2")
+            + [f"dump d all custom {max(1, self.total_steps // self.n_frames)} dump.rings "
+               f"{dump_columns()}",
+               "dump_modify d sort id",
+               f"run {self.total_steps}"]
+        )
+
+
+# ====================================================================== F: parallel / restart
+@dataclass(frozen=True)
+class ParallelBlock(SolidCase):
+    """Perturbed elastic block for rank-count and restart consistency (validation.md F).
+
+    mode = forces: run 0 and dump fx fy fz; trajectory: run ``steps`` and dump the final
+    state; restart: run steps/2, write_restart, clear, read_restart, redefine, run steps/2.
+    """
+
+    NAME: ClassVar[str] = "parallel-restart"
+
+    mode: str = param("trajectory", "case variant", choices=("forces", "trajectory", "restart"))
+    nx: int = param(24, "numerical choice (a few neighbourhoods per rank at 4 ranks)", lo=4)
+    ny: int = param(24, "numerical choice", lo=4)
+    perturb: float = param(0.2, "validation.md A: +-0.2 dx", lo=0.0, hi=0.4)
+    seed: int = param(777, "numerical choice (fixed RNG seed)", lo=0)
+    v_rand: float = param(1e-4, "numerical choice: random velocity amplitude / c0", lo=0.0,
+                          hi=0.05)
+    steps: int = param(1000, "validation.md F: 1000 steps", lo=2)
+
+    def check(self):
+        if self.mode == "restart" and self.steps % 2:
+            raise IcecspmError(f"parallel-restart: steps = {self.steps} must be even in restart mode")
+
+    def vmax_estimate(self):
+        v = self.v_rand * self.c0 * math.sqrt(3.0)
+        return v, self.h * 2 * v / self.dx
+
+    @property
+    def total_steps(self) -> int:
+        return 0 if self.mode == "forces" else self.steps
+
+    def particles(self) -> ParticleSet:
+        x, rng = _perturbed_block(self, self.nx, self.ny, self.perturb, self.seed)
+        v = rng.uniform(-1.0, 1.0, size=x.shape) * self.v_rand * self.c0
+        v[:, 2] = 0.0
+        lo, hi = self.box_around(x, 0.5 * self.nx * self.dx)
+        n = len(x)
+        return ParticleSet(x=x, v=v, types=np.ones(n, int), rho=np.full(n, self.rho0),
+                           masses={1: self.mass}, box_lo=lo, box_hi=hi)
+
+    def _final_dump(self, name: str) -> list[str]:
+        return [f"write_dump all custom {name} {dump_columns(('fx', 'fy', 'fz'))} "
+                "modify sort id format float %.17g"]
+
+    def body(self, ps):
+        head = self.header(f"parallel/restart consistency, mode {self.mode}")
+        thermo = self.thermo(max(1, self.steps // 20))
+        if self.mode == "forces":
+            return head + ["read_data data.lmp"] + self.styles("all") + thermo + [
+                "run 0"] + self._final_dump("dump.final")
+        if self.mode == "trajectory":
+            return head + ["read_data data.lmp"] + self.styles("all") + thermo + [
+                f"run {self.steps}"] + self._final_dump("dump.final")
+        half = self.steps // 2
+        redefine = [ln for ln in self.styles("all") if not ln.startswith("timestep")]
+        return (
+            head + ["read_data data.lmp"] + self.styles("all") + thermo
+            + [f"run {half}", "write_restart half.restart", "clear"]
+            + ["# same settings again; the fix re-reads its per-atom state from the restart"]
+            + head[3:4] + ["atom_modify map array", "read_restart half.restart"]
+            + redefine + thermo
+            + [f"run {half}"] + self._final_dump("dump.final")
+        )
+
+
+# ====================================================================== registry
+#: CLI case name -> dataclass
+CASES: dict[str, type[CaseBase]] = {
+    c.NAME: c for c in (PatchTest, MomentumBlock, BarWave, OscillatingPlate, Rings, ParallelBlock)
+}
+
+
+def _coerce(cls, key: str, text: str):
+    hints = typing.get_type_hints(cls)
+    want = hints[key]
+    try:
+        if want is float:
+            return float(text)
+        if want is int:
+            return int(text)
+    except ValueError:
+        raise IcecspmError(
+            f"{cls.NAME}: {key} = {text!r} is not a valid {want.__name__}") from None
+    return text
+
+
+def parse_overrides(cls, items) -> dict:
+    """``["key=value", ...]`` -> typed dict for ``cls``; unknown key -> IcecspmError."""
+    names = {f.name for f in dataclasses.fields(cls)} - {"resolution"}
+    out = {}
+    for item in items or ():
+        if "=" not in item:
+            raise IcecspmError(f"--set expects key=value, got {item!r}")
+        key, text = item.split("=", 1)
+        key = key.strip()
+        if key not in names:
+            raise IcecspmError(
+                f"{cls.NAME}: unknown parameter {key!r}; accepted: {', '.join(sorted(names))}")
+        out[key] = _coerce(cls, key, text.strip())
+    return out
+
+
+def make_case(name: str, resolution: str = "quick", overrides=None) -> CaseBase:
+    """Build case ``name`` at ``resolution`` with ``--set`` style overrides."""
+    if name not in CASES:
+        raise IcecspmError(f"unknown case {name!r}; accepted: {', '.join(CASES)}")
+    cls = CASES[name]
+    if isinstance(overrides, dict):
+        kw = overrides
+    else:
+        kw = parse_overrides(cls, overrides)
+    return cls.for_resolution(resolution, **kw)

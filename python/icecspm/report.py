@@ -1,0 +1,168 @@
+# SPDX-License-Identifier: GPL-2.0-only
+"""Validation records: rows, the JSON record, a Markdown table, matplotlib figures.
+
+JSON record (shared/spec/architecture.md; other tools read it, keep the keys stable)::
+
+    {"rows": [{"case", "quantity", "value", "reference", "reference_source",
+               "rel_error", "tolerance", "resolution", "pass"}]}
+
+A row's ``pass`` is decided by its ``kind``:
+* ``"rel"``  (default): |value - reference| / |reference| <= tolerance;
+* ``"max"``: value <= tolerance (value is itself an error/drift, reference 0);
+* ``"min"``: value >= tolerance (e.g. energy retained, or an error that must be O(1)).
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from dataclasses import dataclass
+from pathlib import Path
+
+from .errors import IcecspmError
+
+__all__ = ["Row", "write_json", "read_json", "markdown_table", "text_table", "all_passed",
+           "save_figure"]
+
+ROW_KEYS = ("case", "quantity", "value", "reference", "reference_source", "rel_error",
+            "tolerance", "resolution", "pass")
+
+
+def _num(x):
+    if x is None:
+        return None
+    x = float(x)
+    return x if math.isfinite(x) else None
+
+
+@dataclass
+class Row:
+    case: str
+    quantity: str
+    value: float
+    reference: float | None
+    reference_source: str
+    tolerance: float
+    resolution: str
+    kind: str = "rel"
+
+    def __post_init__(self):
+        if self.kind not in ("rel", "max", "min"):
+            raise IcecspmError(f"Row.kind must be rel, max or min, got {self.kind!r}")
+
+    @property
+    def rel_error(self) -> float | None:
+        if self.kind != "rel":
+            return None
+        if self.reference is None or self.value is None:
+            return None
+        v, r = float(self.value), float(self.reference)
+        if not (math.isfinite(v) and math.isfinite(r)):
+            return None
+        if r == 0.0:
+            return abs(v)
+        return abs(v - r) / abs(r)
+
+    @property
+    def passed(self) -> bool:
+        v = _num(self.value)
+        if v is None:
+            return False
+        if self.kind == "rel":
+            e = self.rel_error
+            return e is not None and e <= self.tolerance
+        if self.kind == "max":
+            return v <= self.tolerance
+        return v >= self.tolerance
+
+    def to_dict(self) -> dict:
+        return {
+            "case": self.case,
+            "quantity": self.quantity,
+            "value": _num(self.value),
+            "reference": _num(self.reference),
+            "reference_source": self.reference_source,
+            "rel_error": _num(self.rel_error),
+            "tolerance": _num(self.tolerance),
+            "resolution": self.resolution,
+            "pass": bool(self.passed),
+        }
+
+
+def all_passed(rows) -> bool:
+    return all(r.passed for r in rows)
+
+
+def write_json(rows, path) -> Path:
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    path.write_text(json.dumps({"rows": [r.to_dict() for r in rows]}, indent=2) + "\n")
+    return path
+
+
+def read_json(path) -> list[dict]:
+    data = json.loads(Path(path).read_text())
+    rows = data.get("rows")
+    if not isinstance(rows, list):
+        raise IcecspmError(f"{path}: not a validation record (no 'rows' list)")
+    for r in rows:
+        missing = set(ROW_KEYS) - set(r)
+        if missing:
+            raise IcecspmError(f"{path}: row missing keys {sorted(missing)}")
+    return rows
+
+
+def _g(x, fmt=".6g"):
+    return "-" if x is None else format(x, fmt)
+
+
+def _cells(r: Row) -> list[str]:
+    d = r.to_dict()
+    tol = {"rel": "rel<=", "max": "<=", "min": ">="}[r.kind] + _g(d["tolerance"], ".3g")
+    return [d["case"], d["quantity"], _g(d["value"]), _g(d["reference"]),
+            _g(d["rel_error"], ".3g"), tol, d["resolution"], "PASS" if d["pass"] else "FAIL"]
+
+
+HEADER = ["case", "quantity", "value", "reference", "rel_error", "tolerance", "resolution",
+          "result"]
+
+
+def markdown_table(rows) -> str:
+    lines = ["| " + " | ".join(HEADER) + " |", "|" + "---|" * len(HEADER)]
+    for r in rows:
+        lines.append("| " + " | ".join(_cells(r)) + " |")
+    srcs = sorted({f"{r.quantity}: {r.reference_source}" for r in rows})
+    lines += ["", "Reference sources:", ""] + [f"* {s}" for s in srcs]
+    return "\n".join(lines) + "\n"
+
+
+def text_table(rows) -> str:
+    cells = [HEADER] + [_cells(r) for r in rows]
+    w = [max(len(c[k]) for c in cells) for k in range(len(HEADER))]
+    out = []
+    for i, c in enumerate(cells):
+        out.append("  ".join(s.ljust(w[k]) for k, s in enumerate(c)).rstrip())
+        if i == 0:
+            out.append("  ".join("-" * n for n in w))
+    return "\n".join(out) + "\n"
+
+
+def save_figure(fig, path) -> Path:
+    """Save a matplotlib figure (Agg) and close it."""
+    import matplotlib.pyplot as plt  # noqa: PLC0415
+
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(path, dpi=120, bbox_inches="tight")
+    plt.close(fig)
+    return path
+
+
+def new_figure(*args, **kw):
+    """A matplotlib figure on the non-interactive Agg backend."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt  # noqa: PLC0415
+
+    return plt.subplots(*args, **kw)
