@@ -1,0 +1,127 @@
+# SPDX-License-Identifier: GPL-2.0-only
+"""Every argument of pair_style/pair_coeff/fix cspm/solid is checked: bad input gives a LAMMPS
+ERROR that names the argument and the accepted range (issue: "Bad input")."""
+
+import re
+
+import pytest
+
+from icecspm import env
+
+BLOCK_2D = """
+units si
+dimension {dimension}
+atom_style {atom_style}
+atom_modify map array
+boundary s s p
+lattice {lattice} 0.01
+region box block 0 6 0 4 -0.5 0.5
+create_box 1 box
+create_atoms 1 box
+mass 1 0.0917
+{set_rho}
+neighbor 0.003 bin
+"""
+
+PAIR = "pair_style cspm/solid 0.012 0.01"
+COEFF = "pair_coeff * * 4e9 0.3 917"
+FIX = "fix solid all cspm/solid"
+
+
+def run_deck(pair=PAIR, coeff=COEFF, fix=FIX, timestep="5e-7", dimension=2,
+             atom_style="sph", run="run 1"):
+    lmp = env.new_lammps()
+    try:
+        set_rho = "set type 1 sph/rho 917" if atom_style == "sph" else ""
+        lmp.commands_string(BLOCK_2D.format(dimension=dimension, atom_style=atom_style,
+                                            lattice='sq' if dimension == 2 else 'sc',
+                                            set_rho=set_rho))
+        for line in (pair, coeff, fix, f"timestep {timestep}", run):
+            if line:
+                lmp.command(line)
+    finally:
+        lmp.close()
+
+
+def expect_error(pattern, **kwargs):
+    with pytest.raises(Exception) as info:
+        run_deck(**kwargs)
+    message = str(info.value)
+    assert re.search(pattern, message), message
+
+
+def test_good_deck_runs():
+    run_deck()
+
+
+@pytest.mark.parametrize(
+    "pair, pattern",
+    [
+        ("pair_style cspm/solid", r"Illegal pair_style cspm/solid command: missing argument"),
+        ("pair_style cspm/solid -0.012 0.01", r"smoothing length h must be > 0"),
+        ("pair_style cspm/solid 0.012 0", r"particle spacing dx must be > 0"),
+        ("pair_style cspm/solid 0.012 0.05", r"dx = 0.05 must be < the kernel support"),
+        (PAIR + " bogus 1", r"unknown keyword bogus \(accepted: form, viscosity"),
+        (PAIR + " viscosity 1", r"missing argument"),
+        (PAIR + " viscosity -1 1", r"viscosity alpha must be >= 0"),
+        (PAIR + " viscosity 1 -2", r"viscosity beta must be >= 0"),
+        (PAIR + " form chen", r"form must be symmetric or difference, got chen"),
+        (PAIR + " artstress 1.5 4 principal", r"artstress eps_r must be in \[0, 1\]"),
+        (PAIR + " artstress 0.3 0 principal", r"artstress exponent n must be > 0"),
+        (PAIR + " artstress 0.3 4 lab", r"artstress frame must be principal or component"),
+        (PAIR + " xsph 2", r"xsph eps must be in \[0, 1\]"),
+        (PAIR + " plane strange", r"plane must be strain or stress"),
+        (PAIR + " correction mls", r"correction must be cspm or none"),
+        (PAIR + " eigmin 0", r"eigmin must be in \(0, 1\]"),
+        (PAIR + " reinit -5 shepard", r"reinit period N must be >= 0"),
+        (PAIR + " reinit 20 average", r"reinit method must be shepard, mls or none"),
+    ],
+)
+def test_pair_style_arguments(pair, pattern):
+    expect_error(pattern, pair=pair)
+
+
+@pytest.mark.parametrize(
+    "coeff, pattern",
+    [
+        ("pair_coeff * * 0 0.3 917", r"Young's modulus E must be > 0 Pa"),
+        ("pair_coeff * * -4e9 0.3 917", r"Young's modulus E must be > 0 Pa"),
+        ("pair_coeff * * 4e9 0.5 917", r"Poisson ratio nu must be in \(-1, 0.5\)"),
+        ("pair_coeff * * 4e9 -1 917", r"Poisson ratio nu must be in \(-1, 0.5\)"),
+        ("pair_coeff * * 4e9 0.3 0", r"reference density rho0 must be > 0"),
+        ("pair_coeff * * 4e9 0.3", r"takes I J E nu rho0 \(5 arguments\)"),
+    ],
+)
+def test_pair_coeff_arguments(coeff, pattern):
+    expect_error(pattern, coeff=coeff)
+
+
+def test_plane_keyword_in_3d():
+    expect_error(r"keyword plane stress needs dimension 2, this is a 3D simulation",
+                 pair=PAIR + " plane stress", dimension=3)
+
+
+def test_wrong_atom_style():
+    expect_error(r"requires atom_style sph", atom_style="atomic")
+
+
+def test_pair_without_fix():
+    expect_error(r"pair_style cspm/solid requires fix cspm/solid", fix=None)
+
+
+def test_fix_without_pair():
+    expect_error(r"fix cspm/solid requires pair_style cspm/solid",
+                 pair="pair_style zero 0.036", coeff="pair_coeff * *")
+
+
+def test_fix_unknown_keyword_and_cfl_range():
+    expect_error(r"fix cspm/solid: unknown keyword damping \(accepted: cfl\)",
+                 fix=FIX + " damping 1")
+    expect_error(r"fix cspm/solid: cfl must be in \(0, 1\]", fix=FIX + " cfl 1.5")
+
+
+def test_timestep_above_stable_estimate():
+    # c_p = 2423 m/s, c0 = 1907 m/s for E = 4 GPa, nu = 0.3, rho = 917 (physics.md 3.8):
+    # dt_stable = 0.25 * 0.012 / (2423 + 0.6 * 1907) = 8.41e-7 s
+    expect_error(r"timestep 1e-06 s exceeds the stable estimate 8.41\d*e-07 s at step 0",
+                 timestep="1e-6")
