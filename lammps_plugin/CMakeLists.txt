@@ -116,7 +116,11 @@ if(APPLE)
 endif()
 
 # ---- build metadata for Python (icecspm/_build_info.py) ------------------------------------
-string(TIMESTAMP ICECSPM_BUILD_TIME "%Y-%m-%dT%H:%M:%SZ" UTC)
+if(ICECSPM_PORTABLE)
+  set(ICECSPM_PORTABLE_PY True)
+else()
+  set(ICECSPM_PORTABLE_PY False)
+endif()
 configure_file("${CMAKE_CURRENT_SOURCE_DIR}/build_info.py.in"
                "${CMAKE_CURRENT_BINARY_DIR}/_build_info.py" @ONLY)
 
