@@ -47,22 +47,9 @@ class QuinticKernel {
   // kernel value W(r)
   double value(double r) const
   {
-    const double q = r * inv_h_;
-    if (q >= 3.0) return 0.0;
-    const double a = 3.0 - q;
-    const double a2 = a * a;
-    double w = a2 * a2 * a;
-    if (q < 2.0) {
-      const double b = 2.0 - q;
-      const double b2 = b * b;
-      w -= 6.0 * b2 * b2 * b;
-      if (q < 1.0) {
-        const double c = 1.0 - q;
-        const double c2 = c * c;
-        w += 15.0 * c2 * c2 * c;
-      }
-    }
-    return alpha_ * w;
+    double w, dw;
+    value_and_derivative(r, w, dw);
+    return w;
   }
 
   // radial derivative dW/dr
@@ -73,39 +60,23 @@ class QuinticKernel {
     return dw;
   }
 
-  // W(r) and dW/dr together (one evaluation of the powers)
+  // W(r) and dW/dr together, branch-free: the three shells are max(3-q,0), max(2-q,0),
+  // max(1-q,0), so random neighbour distances cause no branch mispredictions in pair loops
   void value_and_derivative(double r, double &w, double &dw_dr) const
   {
     const double q = r * inv_h_;
-    if (q >= 3.0) {
-      w = 0.0;
-      dw_dr = 0.0;
-      return;
-    }
-    const double a = 3.0 - q;
-    const double a2 = a * a;
-    const double a4 = a2 * a2;
-    double wq = a4 * a;
-    double dq = -5.0 * a4;
-    if (q < 2.0) {
-      const double b = 2.0 - q;
-      const double b2 = b * b;
-      const double b4 = b2 * b2;
-      wq -= 6.0 * b4 * b;
-      dq += 30.0 * b4;
-      if (q < 1.0) {
-        const double c = 1.0 - q;
-        const double c2 = c * c;
-        const double c4 = c2 * c2;
-        wq += 15.0 * c4 * c;
-        dq -= 75.0 * c4;
-      }
-    }
-    w = alpha_ * wq;
-    dw_dr = alpha_ * inv_h_ * dq;
+    const double a = positive(3.0 - q);
+    const double b = positive(2.0 - q);
+    const double c = positive(1.0 - q);
+    const double a2 = a * a, b2 = b * b, c2 = c * c;
+    const double a4 = a2 * a2, b4 = b2 * b2, c4 = c2 * c2;
+    w = alpha_ * (a4 * a - 6.0 * b4 * b + 15.0 * c4 * c);
+    dw_dr = alpha_ * inv_h_ * (-5.0 * a4 + 30.0 * b4 - 75.0 * c4);
   }
 
  private:
+  static double positive(double x) { return x > 0.0 ? x : 0.0; }
+
   double h_ = 1.0;
   double inv_h_ = 1.0;
   double alpha_ = 0.0;

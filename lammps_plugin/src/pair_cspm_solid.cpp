@@ -56,6 +56,9 @@ PairCSPMSolid::~PairCSPMSolid()
   memory->destroy(stress_rate);
   memory->destroy(volume_density);
   memory->destroy(reinit_density);
+  memory->destroy(mass_of);
+  memory->destroy(volume_of);
+  memory->destroy(inverse_density);
 }
 
 void PairCSPMSolid::allocate()
@@ -95,7 +98,7 @@ void PairCSPMSolid::settings(int narg, char **arg)
   form = MomentumForm::SYMMETRIC;
   visc_alpha = visc_beta = 1.0;
   artstress_eps = 0.3;
-  artstress_exponent = 4.0;
+  set_artstress_exponent(4.0);
   artstress_principal = true;
   xsph_eps = 0.5;
   stress_state = dimension == 3 ? StressState::THREE_D : StressState::PLANE_STRAIN;
@@ -131,7 +134,7 @@ void PairCSPMSolid::settings(int narg, char **arg)
     } else if (keyword == "artstress") {
       need(iarg, 3, keyword);
       artstress_eps = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
-      artstress_exponent = utils::numeric(FLERR, arg[iarg + 2], false, lmp);
+      set_artstress_exponent(utils::numeric(FLERR, arg[iarg + 2], false, lmp));
       const std::string frame = arg[iarg + 3];
       if (artstress_eps < 0.0 || artstress_eps > 1.0)
         error->all(FLERR, iarg + 1, "{}: artstress eps_r must be in [0, 1], got {}", kStyle, artstress_eps);
@@ -273,6 +276,12 @@ void PairCSPMSolid::grow_work_arrays()
   memory->destroy(stress_rate);
   memory->destroy(volume_density);
   memory->destroy(reinit_density);
+  memory->destroy(mass_of);
+  memory->destroy(volume_of);
+  memory->destroy(inverse_density);
+  memory->create(mass_of, nmax_alloc, "cspm/solid:mass_of");
+  memory->create(volume_of, nmax_alloc, "cspm/solid:volume_of");
+  memory->create(inverse_density, nmax_alloc, "cspm/solid:inverse_density");
   memory->create(correction_inverse, nmax_alloc, 6, "cspm/solid:correction_inverse");
   memory->create(total_stress, nmax_alloc, 6, "cspm/solid:total_stress");
   memory->create(stress_correction, nmax_alloc, 9, "cspm/solid:stress_correction");
@@ -435,10 +444,17 @@ void PairCSPMSolid::pass_gradients(const double *density, bool advance)
   double **stress = fix->deviatoric_stress();
   double **xsph = fix->xsph_velocity();
   const double support_sq = kernel.support_radius() * kernel.support_radius();
+  const bool with_xsph = xsph_eps > 0.0;
   const int inum = list->inum;
   int *ilist = list->ilist;
   int *numneigh = list->numneigh;
   int **firstneigh = list->firstneigh;
+
+  const int nall = atom->nlocal + atom->nghost;
+  for (int i = 0; i < nall; i++) {
+    mass_of[i] = atom_mass(i);
+    volume_of[i] = solid_type[type[i]] ? mass_of[i] / density[i] : 0.0;
+  }
 
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
@@ -459,17 +475,17 @@ void PairCSPMSolid::pass_gradients(const double *density, bool advance)
       const double r = std::sqrt(rsq);
       double w, dw;
       kernel.value_and_derivative(r, w, dw);
-      const double mj = atom_mass(j);
-      const double vol_j = mj / density[j];
-      const double vfac = vol_j * dw / r;    // V_j W'/r ; grad_i W_ij = (W'/r) d
+      const double vfac = volume_of[j] * dw / r;    // V_j W'/r ; grad_i W_ij = (W'/r) d
       correction_add(A, vfac, d);
       const double dv[3] = {vest[j][0] - vest[i][0], vest[j][1] - vest[i][1], vest[j][2] - vest[i][2]};
       for (int a = 0; a < 3; a++)
         for (int b = 0; b < 3; b++) B[a][b] += vfac * dv[a] * d[b];
-      const double xw = mj / (0.5 * (rho_i + density[j])) * w;
-      xs[0] += xw * dv[0];
-      xs[1] += xw * dv[1];
-      xs[2] += xw * dv[2];
+      if (with_xsph) {
+        const double xw = 2.0 * mass_of[j] / (rho_i + density[j]) * w;
+        xs[0] += xw * dv[0];
+        xs[1] += xw * dv[1];
+        xs[2] += xw * dv[2];
+      }
     }
     double *ainv = correction_inverse[i];
     if (use_correction) {
@@ -526,6 +542,7 @@ void PairCSPMSolid::prepare_stress()
     sigma[YY] -= p;
     if (stress_state != StressState::PLANE_STRESS) sigma[ZZ] -= p;
     for (int k = 0; k < 6; k++) total_stress[i][k] = sigma[k];
+    inverse_density[i] = 1.0 / rho[i];
     // sigma_i A_i^{-1} (row-major 3x3): the stress paired with the corrected gradient
     double S[3][3], M[3][3];
     sym_to_matrix(sigma, S);
@@ -573,6 +590,7 @@ void PairCSPMSolid::pass_forces()
     const double *sc_i = stress_correction[i];
     const double *art_i = artificial[i];
     const double rho_i = rho[i];
+    const double inv_rho_i = inverse_density[i];
     double acc[3] = {0.0, 0.0, 0.0};
     double phi_max = 0.0;
     const int *jlist = firstneigh[i];
@@ -600,8 +618,7 @@ void PairCSPMSolid::pass_forces()
       } else {
         for (int k = 0; k < 3; k++) gi[k] = gpair[k] = grad[k];
       }
-      const double mj = atom_mass(j);
-
+      const double mj = mass_of[j];
       const double rho_j = rho[j];
       if (difference_form) {
         // (1/rho_i) V_j (sigma_j - sigma_i) . A_i^{-1} grad_i W_ij
@@ -609,13 +626,13 @@ void PairCSPMSolid::pass_forces()
         for (int k = 0; k < 6; k++) dsig[k] = total_stress[j][k] - sigma_i[k];
         double dg[3];
         sym_apply(dsig, gi, dg);
-        const double scale = mj / (rho_j * rho_i);
+        const double scale = mj * inv_rho_i * inverse_density[j];
         for (int k = 0; k < 3; k++) acc[k] += scale * dg[k];
       } else {
         // m_j/(rho_i rho_j) (sigma_i A_i^{-1} + sigma_j A_j^{-1}) grad_i W_ij: the adjoint of the
         // corrected velocity gradient and continuity, so the elastic power balances exactly
         const double *sc_j = stress_correction[j];
-        const double scale = mj / (rho_i * rho_j);
+        const double scale = mj * inv_rho_i * inverse_density[j];
         for (int a = 0; a < 3; a++)
           acc[a] += scale *
               ((sc_i[3 * a] + sc_j[3 * a]) * grad[0] + (sc_i[3 * a + 1] + sc_j[3 * a + 1]) * grad[1] +
@@ -642,7 +659,7 @@ void PairCSPMSolid::pass_forces()
       }
       if (with_artstress) {
         const double *art_j = artificial[j];
-        const double fn = std::pow(w * inv_w_dx, artstress_exponent);
+        const double fn = artstress_factor(w * inv_w_dx);
         for (int k = 0; k < 6; k++) T[k] += (art_i[k] + art_j[k]) * fn;
         any_pair_term = true;
       }
@@ -652,7 +669,7 @@ void PairCSPMSolid::pass_forces()
         for (int k = 0; k < 3; k++) acc[k] += mj * tg[k];
       }
     }
-    const double mi = atom_mass(i);
+    const double mi = mass_of[i];
     f[i][0] += mi * acc[0];
     f[i][1] += mi * acc[1];
     f[i][2] += mi * acc[2];
@@ -744,7 +761,7 @@ void PairCSPMSolid::read_restart_settings(FILE *fp)
   visc_alpha = reals[2];
   visc_beta = reals[3];
   artstress_eps = reals[4];
-  artstress_exponent = reals[5];
+  set_artstress_exponent(reals[5]);
   xsph_eps = reals[6];
   eig_floor = reals[7];
   cfl_number = reals[8];
@@ -784,7 +801,7 @@ void PairCSPMSolid::read_restart(FILE *fp)
 
 double PairCSPMSolid::memory_usage()
 {
-  return static_cast<double>(nmax_alloc) * (4 * 6 + 9 + 2) * sizeof(double);
+  return static_cast<double>(nmax_alloc) * (4 * 6 + 9 + 5) * sizeof(double);
 }
 
 }    // namespace icecspm

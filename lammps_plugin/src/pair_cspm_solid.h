@@ -30,6 +30,7 @@
 #include "material_elastic.h"
 #include "pair.h"
 
+#include <cmath>
 #include <vector>
 
 namespace icecspm {
@@ -99,6 +100,9 @@ class PairCSPMSolid : public LAMMPS_NS::Pair {
   double **stress_rate = nullptr;           // ds_i/dt, 6 comps (local)
   double *volume_density = nullptr;         // density used for V_j in pass 1
   double *reinit_density = nullptr;         // new density from re-initialisation (local)
+  double *mass_of = nullptr;                // m_i
+  double *volume_of = nullptr;              // V_i = m_i / rho_i with the pass-1 density
+  double *inverse_density = nullptr;        // 1 / rho_i (current density, pass 2)
 
   FixCSPMSolid *fix = nullptr;
   CommMode comm_mode = CommMode::STATE;
@@ -111,6 +115,23 @@ class PairCSPMSolid : public LAMMPS_NS::Pair {
   void prepare_stress();
   void pass_forces();
   double atom_mass(int i) const;
+  // f^n of the artificial stress, f = W(r)/W(dx): repeated products for integer n (Gray's 4)
+  double artstress_factor(double f) const
+  {
+    if (artstress_integer_exponent > 0) {
+      double fn = f;
+      for (int k = 1; k < artstress_integer_exponent; k++) fn *= f;
+      return fn;
+    }
+    return std::pow(f, artstress_exponent);
+  }
+  int artstress_integer_exponent = 4;    // n if n is a small integer, else 0
+  void set_artstress_exponent(double n)
+  {
+    artstress_exponent = n;
+    const double rounded = std::round(n);
+    artstress_integer_exponent = (rounded == n && n >= 1.0 && n <= 8.0) ? static_cast<int>(n) : 0;
+  }
 };
 
 }    // namespace icecspm
