@@ -467,6 +467,12 @@ class BarWave(SolidCase):
         "quick": {"n_thick": 6, "aspect": 20.0},
         "paper": {"n_thick": 10, "aspect": 20.0},
     }
+    #: the periodic 3D column (uniaxial strain) has no thickness effect: a short column
+    #: with a cross-section just wider than the cutoff keeps the quick run cheap
+    RESOLUTION_DEFAULTS_3D: ClassVar[dict] = {
+        "quick": {"n_thick": 4, "aspect": 10.0},
+        "paper": {"n_thick": 6, "aspect": 20.0},
+    }
 
     geometry: str = param("plane-strain", "case variant", choices=BAR_GEOMETRIES)
     n_thick: int = param(6, "lead's brief: ~6 particles through the thickness", lo=3)
@@ -477,11 +483,23 @@ class BarWave(SolidCase):
     n_periods: float = param(3.0, "numerical choice: run length in analytic periods", lo=1.0)
     out_every: int = param(5, "numerical choice: sampling interval [steps]", lo=1)
 
+    @classmethod
+    def for_resolution(cls, resolution: str = "quick", **overrides):
+        if overrides.get("geometry") == "3d" and resolution in cls.RESOLUTION_DEFAULTS_3D:
+            kw = dict(cls.RESOLUTION_DEFAULTS_3D[resolution])
+            kw.update(overrides)
+            overrides = kw
+        return super().for_resolution(resolution, **overrides)
+
     @property
     def dim(self) -> int:
         return 3 if self.geometry == "3d" else 2
 
     def check(self):
+        if self.geometry == "3d" and self.n_thick * self.dx <= 3.0 * self.h * 1.1:
+            raise IcecspmError(
+                f"bar-wave: n_thick = {self.n_thick} too small for the periodic 3D column; "
+                f"accepted: n_thick * dx > 3.3 h (= {3.3 * self.h_over_dx:.2f} dx)")
         if self.geometry == "plane-stress" and self.plane != "stress":
             object.__setattr__(self, "plane", "stress")
         if self.geometry == "plane-strain" and self.plane != "strain":
@@ -615,7 +633,8 @@ class OscillatingPlate(SolidCase):
     def particles(self) -> ParticleSet:
         dx = self.dx
         nfree = int(round(self.length / dx))
-        nclamp = int(round(self.clamp_fraction * self.length / dx))
+        # clamp at least L/4 deep (12.5 layers at dx = 0.004 -> 13)
+        nclamp = int(math.ceil(self.clamp_fraction * self.length / dx - 1e-9))
         ny = int(round(self.thickness / dx))
         xs = np.concatenate([-(np.arange(nclamp)[::-1] + 0.5) * dx, (np.arange(nfree) + 0.5) * dx])
         ys = (np.arange(ny) + 0.5) * dx - 0.5 * self.thickness
