@@ -697,11 +697,13 @@ class Rings(SolidCase):
     r_outer: float = param(0.04, SRC_GRAY, lo=0.0, lo_open=True)
     centre: float = param(0.041, SRC_GRAY + ": centres at +-0.041 m", lo=0.0, lo_open=True)
     u_over_c0: float = param(0.059, SRC_GRAY + ": each ring at 0.059 c0", lo=0.0, hi=0.2)
-    t_final: float = param(5e-5, SRC_GRAY + ": t_f = 5e-5 s (PySPH rings.py)", lo=0.0,
+    t_final: float = param(3e-4, "run past the rebound: the impact lasts about r_o/u = 1.7e-4 s, "
+                           "t_f ~ 1.8 r_o/u; physics.md §9.2's 5e-5 s (PySPH demo length) ends "
+                           "mid-impact, before the rebound the metric needs", lo=0.0,
                            lo_open=True)
     dx: float = param(0.001, "lead's brief: quick 0.001, paper 0.0005 (Gray/PySPH)", lo=0.0,
                       lo_open=True)
-    n_frames: int = param(10, "numerical choice: dumps over the run", lo=1)
+    n_frames: int = param(30, "numerical choice: dumps over the run", lo=1)
     out_every: int = param(10, "numerical choice: sampling interval [steps]", lo=1)
 
     def check(self):
