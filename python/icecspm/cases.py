@@ -763,7 +763,10 @@ class Rings(SolidCase):
                 f"fix hist all ave/time {e} 1 {e} v_t v_v1 v_v2 f_{f}[1] f_{f}[2] f_{f}[3] "
                 "file history.dat format ' %.17g'",
             ]
-            + self.thermo(max(1, self.total_steps // 50), " v_v1 v_v2")
+            + self.thermo(max(1, self.total_steps // 50), " v_v1 v_v2 atoms")
+            # spurious fracture (eps_r = 0) ejects particles out of any box: count them as
+            # fragments instead of stopping the run (validate.py adds them to the fragments)
+            + ["thermo_modify lost ignore"]
             + [f"dump d all custom {max(1, self.total_steps // self.n_frames)} dump.rings "
                f"{dump_columns()}",
                "dump_modify d sort id",

@@ -212,10 +212,12 @@ def validate_rings(resolution: str = "quick", out="runs/validate", nprocs: int =
         frames = read_frames(out / label / "dump.rings")
         last = frames[-1]
         p = last.positions[:, :2]
-        nfrag, labels = analysis.count_fragments(p, 1.5 * case.dx)
+        nclust, labels = analysis.count_fragments(p, 1.5 * case.dx)
+        n_lost = case.particles().n - last.n  # particles ejected out of the box
+        nfrag = nclust + n_lost
         sizes = np.bincount(labels)
         v1_ratio = float(h[-1, 2] / h[0, 2])
-        details[label] = {"eps_r": case.eps_r, "fragments": nfrag,
+        details[label] = {"eps_r": case.eps_r, "fragments": nfrag, "lost_atoms": n_lost,
                           "largest_fragments": sorted(sizes.tolist(), reverse=True)[:6],
                           "v1_final_over_initial": v1_ratio, "t_final": float(h[-1, 1]),
                           "steps": case.total_steps, "natoms": last.n,
