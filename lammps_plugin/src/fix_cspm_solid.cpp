@@ -15,6 +15,7 @@
 #include "update.h"
 #include "utils.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <string>
@@ -50,7 +51,8 @@ FixCSPMSolid::FixCSPMSolid(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, narg, a
   restart_global = 1;
   restart_peratom = 1;
   create_attribute = 1;
-  maxexchange = kRestartValues;
+  maxexchange = kStateValues;
+  maxexchange_dynamic = 1;
   scalar_flag = 1;
   vector_flag = 1;
   size_vector = 4;
@@ -75,6 +77,12 @@ FixCSPMSolid::~FixCSPMSolid()
   memory->destroy(stress);
   memory->destroy(xsph);
   memory->destroy(rho_prev);
+  memory->destroy(damage_);
+  memory->destroy(initial_weight);
+  memory->destroy(npartner);
+  memory->destroy(partner_tag);
+  memory->destroy(partner_weight);
+  memory->destroy(partner_length);
   delete[] extlist;
   extlist = nullptr;
 }
@@ -90,6 +98,8 @@ void FixCSPMSolid::init()
   if (!pair) error->all(FLERR, "{} requires pair_style cspm/solid", kStyle);
   if (modify->get_fix_by_style("^cspm/solid$").size() > 1)
     error->all(FLERR, "{}: only one fix cspm/solid may be defined", kStyle);
+  if (utils::strmatch(update->integrate_style, "^respa"))
+    error->all(FLERR, "{} does not support run_style respa; use run_style verlet", kStyle);
   pair->set_cfl(cfl_number);
   dtv = update->dt;
   dtf = 0.5 * update->dt * force->ftm2v;
@@ -230,7 +240,12 @@ void FixCSPMSolid::energies(double &strain, double &kinetic)
       if (!pair->is_solid_type(type[i])) continue;
       const double m = atom->rmass_flag ? atom->rmass[i] : atom->mass[type[i]];
       const ElasticMaterial &mat = pair->material(type[i]);
-      local[0] += m / rho[i] * mat.strain_energy_density(stress[i], mat.pressure(rho[i]));
+      const double keep = 1.0 - damage_[i];
+      double degraded[6];
+      for (int k = 0; k < 6; k++) degraded[k] = keep * stress[i][k];
+      double p = mat.pressure(rho[i]);
+      if (p < 0.0) p *= keep;
+      local[0] += m / rho[i] * mat.strain_energy_density(degraded, p);
       local[1] += 0.5 * m * (v[i][0] * v[i][0] + v[i][1] * v[i][1] + v[i][2] * v[i][2]);
     }
   }
@@ -266,7 +281,81 @@ void FixCSPMSolid::grow_arrays(int nmax)
   memory->grow(stress, nmax, 6, "cspm/solid:stress");
   memory->grow(xsph, nmax, 3, "cspm/solid:xsph");
   memory->grow(rho_prev, nmax, "cspm/solid:rho_prev");
+  memory->grow(damage_, nmax, "cspm/solid:damage");
+  memory->grow(initial_weight, nmax, "cspm/solid:initial_weight");
+  memory->grow(npartner, nmax, "cspm/solid:npartner");
+  const int columns = partner_capacity > 0 ? partner_capacity : 1;
+  memory->grow(partner_tag, nmax, columns, "cspm/solid:partner_tag");
+  memory->grow(partner_weight, nmax, columns, "cspm/solid:partner_weight");
+  memory->grow(partner_length, nmax, columns, "cspm/solid:partner_length");
   array_atom = stress;
+}
+
+void FixCSPMSolid::set_partner_capacity(int capacity)
+{
+  partner_capacity = capacity;
+  memory->destroy(partner_tag);
+  memory->destroy(partner_weight);
+  memory->destroy(partner_length);
+  const int columns = capacity > 0 ? capacity : 1;
+  memory->create(partner_tag, atom->nmax, columns, "cspm/solid:partner_tag");
+  memory->create(partner_weight, atom->nmax, columns, "cspm/solid:partner_weight");
+  memory->create(partner_length, atom->nmax, columns, "cspm/solid:partner_length");
+  maxexchange = kStateValues + kValuesPerBond * capacity;
+}
+
+void FixCSPMSolid::set_bonds(const std::vector<std::vector<Bond>> &partners)
+{
+  int local_max = 0;
+  for (const auto &p : partners) local_max = std::max(local_max, static_cast<int>(p.size()));
+  int global_max = 0;
+  MPI_Allreduce(&local_max, &global_max, 1, MPI_INT, MPI_MAX, world);
+  set_partner_capacity(global_max);
+  const int nlocal = atom->nlocal;
+  for (int i = 0; i < nlocal; i++) {
+    npartner[i] = 0;
+    initial_weight[i] = 0.0;
+    if (i >= static_cast<int>(partners.size())) continue;
+    for (const auto &bond : partners[i]) {
+      partner_tag[i][npartner[i]] = bond.partner;
+      partner_length[i][npartner[i]] = bond.length;
+      partner_weight[i][npartner[i]] = bond.weight;
+      initial_weight[i] += bond.weight;
+      npartner[i]++;
+    }
+  }
+  bonds_built = 1.0;
+}
+
+int FixCSPMSolid::find_partner(int i, tagint id) const
+{
+  const tagint *first = partner_tag[i];
+  const tagint *last = first + npartner[i];
+  const tagint *it = std::lower_bound(first, last, id);
+  return (it != last && *it == id) ? static_cast<int>(it - first) : -1;
+}
+
+void FixCSPMSolid::remove_partner(int i, tagint id)
+{
+  tagint *first = partner_tag[i];
+  tagint *last = first + npartner[i];
+  tagint *it = std::lower_bound(first, last, id);
+  if (it == last || *it != id) return;
+  const int k = static_cast<int>(it - first);
+  for (int m = k + 1; m < npartner[i]; m++) {
+    partner_tag[i][m - 1] = partner_tag[i][m];
+    partner_weight[i][m - 1] = partner_weight[i][m];
+    partner_length[i][m - 1] = partner_length[i][m];
+  }
+  npartner[i]--;
+}
+
+double FixCSPMSolid::integrity(int i) const
+{
+  if (!(initial_weight[i] > 0.0)) return 1.0;
+  double intact = 0.0;
+  for (int k = 0; k < npartner[i]; k++) intact += partner_weight[i][k];
+  return intact / initial_weight[i];
 }
 
 void FixCSPMSolid::copy_arrays(int i, int j, int /*delflag*/)
@@ -274,6 +363,14 @@ void FixCSPMSolid::copy_arrays(int i, int j, int /*delflag*/)
   for (int k = 0; k < 6; k++) stress[j][k] = stress[i][k];
   for (int k = 0; k < 3; k++) xsph[j][k] = xsph[i][k];
   rho_prev[j] = rho_prev[i];
+  damage_[j] = damage_[i];
+  initial_weight[j] = initial_weight[i];
+  npartner[j] = npartner[i];
+  for (int k = 0; k < npartner[i]; k++) {
+    partner_tag[j][k] = partner_tag[i][k];
+    partner_weight[j][k] = partner_weight[i][k];
+    partner_length[j][k] = partner_length[i][k];
+  }
 }
 
 void FixCSPMSolid::set_arrays(int i)
@@ -281,29 +378,51 @@ void FixCSPMSolid::set_arrays(int i)
   for (int k = 0; k < 6; k++) stress[i][k] = 0.0;
   for (int k = 0; k < 3; k++) xsph[i][k] = 0.0;
   rho_prev[i] = atom->rho ? atom->rho[i] : 0.0;
+  damage_[i] = 0.0;
+  initial_weight[i] = 0.0;
+  npartner[i] = 0;
 }
 
+// layout shared by exchange and restart: s[6], rho_prev, damage, initial weight, npartner,
+// then npartner (ID, r0, weight) triples
 int FixCSPMSolid::pack_exchange(int i, double *buf)
 {
-  for (int k = 0; k < 6; k++) buf[k] = stress[i][k];
-  buf[6] = rho_prev[i];
-  return kRestartValues;
+  int m = 0;
+  for (int k = 0; k < 6; k++) buf[m++] = stress[i][k];
+  buf[m++] = rho_prev[i];
+  buf[m++] = damage_[i];
+  buf[m++] = initial_weight[i];
+  buf[m++] = npartner[i];
+  for (int k = 0; k < npartner[i]; k++) {
+    buf[m++] = ubuf(partner_tag[i][k]).d;
+    buf[m++] = partner_length[i][k];
+    buf[m++] = partner_weight[i][k];
+  }
+  return m;
 }
 
 int FixCSPMSolid::unpack_exchange(int nlocal, double *buf)
 {
-  for (int k = 0; k < 6; k++) stress[nlocal][k] = buf[k];
-  rho_prev[nlocal] = buf[6];
+  int m = 0;
+  for (int k = 0; k < 6; k++) stress[nlocal][k] = buf[m++];
+  rho_prev[nlocal] = buf[m++];
+  damage_[nlocal] = buf[m++];
+  initial_weight[nlocal] = buf[m++];
+  npartner[nlocal] = static_cast<int>(buf[m++]);
+  for (int k = 0; k < npartner[nlocal]; k++) {
+    partner_tag[nlocal][k] = static_cast<tagint>(ubuf(buf[m++]).i);
+    partner_length[nlocal][k] = buf[m++];
+    partner_weight[nlocal][k] = buf[m++];
+  }
   for (int k = 0; k < 3; k++) xsph[nlocal][k] = 0.0;
-  return kRestartValues;
+  return m;
 }
 
 int FixCSPMSolid::pack_restart(int i, double *buf)
 {
-  buf[0] = kRestartValues + 1;
-  for (int k = 0; k < 6; k++) buf[1 + k] = stress[i][k];
-  buf[7] = rho_prev[i];
-  return kRestartValues + 1;
+  const int n = pack_exchange(i, buf + 1);
+  buf[0] = n + 1;
+  return n + 1;
 }
 
 void FixCSPMSolid::unpack_restart(int nlocal, int nth)
@@ -312,40 +431,41 @@ void FixCSPMSolid::unpack_restart(int nlocal, int nth)
   int m = 0;
   for (int k = 0; k < nth; k++) m += static_cast<int>(extra[nlocal][m]);
   m++;
-  for (int k = 0; k < 6; k++) stress[nlocal][k] = extra[nlocal][m++];
-  rho_prev[nlocal] = extra[nlocal][m++];
-  for (int k = 0; k < 3; k++) xsph[nlocal][k] = 0.0;
+  unpack_exchange(nlocal, &extra[nlocal][m]);
 }
 
-int FixCSPMSolid::size_restart(int /*nlocal*/)
+int FixCSPMSolid::size_restart(int nlocal)
 {
-  return kRestartValues + 1;
+  return kStateValues + kValuesPerBond * npartner[nlocal] + 1;
 }
 
 int FixCSPMSolid::maxsize_restart()
 {
-  return kRestartValues + 1;
+  return kStateValues + kValuesPerBond * partner_capacity + 1;
 }
 
 void FixCSPMSolid::write_restart(FILE *fp)
 {
   if (comm->me == 0) {
-    const int size = sizeof(double);
+    const double values[3] = {steps_integrated, bonds_built, static_cast<double>(partner_capacity)};
+    const int size = 3 * sizeof(double);
     fwrite(&size, sizeof(int), 1, fp);
-    fwrite(&steps_integrated, sizeof(double), 1, fp);
+    fwrite(values, sizeof(double), 3, fp);
   }
 }
 
 void FixCSPMSolid::restart(char *buf)
 {
-  double value;
-  std::memcpy(&value, buf, sizeof(double));
-  steps_integrated = value;
+  double values[3];
+  std::memcpy(values, buf, 3 * sizeof(double));
+  steps_integrated = values[0];
+  bonds_built = values[1];
+  set_partner_capacity(static_cast<int>(values[2]));
 }
 
 double FixCSPMSolid::memory_usage()
 {
-  return static_cast<double>(atom->nmax) * 10 * sizeof(double);
+  return static_cast<double>(atom->nmax) * (13 + kValuesPerBond * std::max(partner_capacity, 1)) * sizeof(double);
 }
 
 }    // namespace icecspm

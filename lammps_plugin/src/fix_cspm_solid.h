@@ -2,8 +2,10 @@
 // icecspm: fix cspm/solid -- per-atom state and time integration of the CSPM solid.
 //
 // Owns the deviatoric stress s (6 components), the density of the previous step (the volumes
-// of the last gradient pass) and the XSPH velocity; migrates them with their atoms and writes
-// them to restart files. Integrates the atoms of its group (paper Eq. 12, velocity Verlet):
+// of the last gradient pass), the XSPH velocity, the damage D and, with damage on, the bonds:
+// the intact initial ice-ice neighbours of each atom (partner IDs and reference weights
+// V_j W(r0_ij) for the integrity). Migrates them with their atoms and writes them to restart
+// files. Integrates the atoms of its group (paper Eq. 12, velocity Verlet):
 //   v^{n+1/2} = v^n + dt/2 a^n,  vest = v^{n+1/2},  x^{n+1} = x^n + dt (v^{n+1/2} + v_xsph^n)
 //   (pair: rho^{n+1}, s^{n+1} advanced with L(v^{n+1/2}); forces a^{n+1})
 //   v^{n+1} = v^{n+1/2} + dt/2 a^{n+1}
@@ -20,6 +22,9 @@
 #define ICECSPM_FIX_CSPM_SOLID_H
 
 #include "fix.h"
+
+#include <utility>
+#include <vector>
 
 namespace icecspm {
 
@@ -55,18 +60,46 @@ class FixCSPMSolid : public LAMMPS_NS::Fix {
   double **deviatoric_stress() { return stress; }
   double **xsph_velocity() { return xsph; }
   double *previous_density() { return rho_prev; }
+  double *damage() { return damage_; }
+
+  // bonds
+  bool bonds_ready() const { return bonds_built != 0.0; }
+  struct Bond {
+    LAMMPS_NS::tagint partner;
+    double length;    // initial distance r0_ij
+    double weight;    // V_j W(r0_ij), for the integrity
+  };
+  // store the initial partners of owned atoms; bonds[i] sorted by partner ID
+  void set_bonds(const std::vector<std::vector<Bond>> &bonds);
+  // index of partner id in the bond list of i, or -1
+  int find_partner(int i, LAMMPS_NS::tagint id) const;
+  double bond_length(int i, int k) const { return partner_length[i][k]; }
+  void remove_partner(int i, LAMMPS_NS::tagint id);
+  int partner_count(int i) const { return npartner[i]; }
+  // kernel-weighted intact-bond fraction (1 if the atom never had bonds)
+  double integrity(int i) const;
 
  private:
-  static constexpr int kRestartValues = 7;    // s[6], rho_prev
+  static constexpr int kStateValues = 10;    // s[6], rho_prev, damage, initial weight, npartner
+  static constexpr int kValuesPerBond = 3;   // partner ID, r0, weight
 
   double **stress = nullptr;
   double **xsph = nullptr;
   double *rho_prev = nullptr;
+  double *damage_ = nullptr;
+  double *initial_weight = nullptr;    // sum_j V_j W(r0_ij) over the initial partners
+  int *npartner = nullptr;
+  LAMMPS_NS::tagint **partner_tag = nullptr;
+  double **partner_weight = nullptr;
+  double **partner_length = nullptr;
+  int partner_capacity = 0;            // columns of the partner arrays (global max partners)
+  double bonds_built = 0.0;
   double cfl_number = 0.25;
   double dtv = 0.0, dtf = 0.0;
   double steps_integrated = 0.0;    // stored as double in the restart file
   PairCSPMSolid *pair = nullptr;
 
+  void set_partner_capacity(int capacity);
   void check_state(const char *where);
   void energies(double &strain, double &kinetic);
   double stable_timestep();

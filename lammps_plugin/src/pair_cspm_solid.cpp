@@ -18,18 +18,22 @@
 #include "update.h"
 #include "utils.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <string>
+#include <utility>
 
 using namespace LAMMPS_NS;
 
 namespace icecspm {
 
 namespace {
-constexpr int kForwardState = 13;    // rho, s[6], A^{-1}[6]
+constexpr int kForwardState = 14;    // rho, s[6], A^{-1}[6], damage
 const char *const kStyle = "pair_style cspm/solid";
 constexpr int kArgSmoothingLength = 0;    // index of h among the pair_style arguments
+constexpr int kRestartInts = 11;
+constexpr int kRestartReals = 13;
 }    // namespace
 
 PairCSPMSolid::PairCSPMSolid(LAMMPS *lmp) : Pair(lmp)
@@ -59,6 +63,7 @@ PairCSPMSolid::~PairCSPMSolid()
   memory->destroy(mass_of);
   memory->destroy(volume_of);
   memory->destroy(inverse_density);
+  memory->destroy(fragment_label);
 }
 
 void PairCSPMSolid::allocate()
@@ -72,6 +77,7 @@ void PairCSPMSolid::allocate()
   ntypes_alloc = n;
   materials.assign(n + 1, ElasticMaterial());
   solid_type.assign(n + 1, 0);
+  unbreakable_type.assign(n + 1, 0);
 }
 
 /* ---------------------------------------------------------------------------------------------
@@ -86,7 +92,7 @@ void PairCSPMSolid::settings(int narg, char **arg)
   const double dx = utils::numeric(FLERR, arg[1], false, lmp);
   if (!(dx > 0.0))
     error->all(FLERR, 1, "{}: particle spacing dx must be > 0, got {}", kStyle, arg[1]);
-  if (dx > 3.0 * h)
+  if (dx >= 3.0 * h)
     error->all(FLERR, 1, "{}: particle spacing dx = {} must be < the kernel support 3h = {}",
                kStyle, dx, 3.0 * h);
   const int dimension = domain->dimension;
@@ -107,6 +113,13 @@ void PairCSPMSolid::settings(int narg, char **arg)
   eig_floor = 0.1;
   reinit_every = 0;
   reinit_method = DensityReinit::NONE;
+  damage_on = false;
+  damage_growth = DamageGrowth::INSTANT;
+  bond_break = BondBreak::ANY;
+  contact_scale = 1.0;
+  stretch_given = 0.0;
+  bool rankine = false;
+  double sigma_t = 0.0, sigma_c = 0.0;
 
   auto need = [&](int iarg, int count, const std::string &keyword) {
     if (iarg + count >= narg) utils::missing_cmd_args(FLERR, std::string(kStyle) + " " + keyword, error);
@@ -187,12 +200,60 @@ void PairCSPMSolid::settings(int narg, char **arg)
       if (reinit_method == DensityReinit::NONE) reinit_every = 0;
       if (reinit_every == 0) reinit_method = DensityReinit::NONE;
       iarg += 3;
+    } else if (keyword == "damage") {
+      need(iarg, 2, keyword);
+      sigma_t = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      sigma_c = utils::numeric(FLERR, arg[iarg + 2], false, lmp);
+      if (!(sigma_t > 0.0))
+        error->all(FLERR, iarg + 1, "{}: damage tensile strength sigma_t must be > 0 Pa, got {}", kStyle, arg[iarg + 1]);
+      if (!(sigma_c > 0.0))
+        error->all(FLERR, iarg + 2, "{}: damage compressive strength sigma_c must be > 0 Pa, got {}", kStyle, arg[iarg + 2]);
+      if (!(sigma_t < sigma_c))
+        error->all(FLERR, iarg + 1, "{}: the Drucker-Prager fit needs sigma_t < sigma_c, got sigma_t = {} "
+                   "and sigma_c = {}", kStyle, sigma_t, sigma_c);
+      damage_on = true;
+      iarg += 3;
+    } else if (keyword == "rankine") {
+      need(iarg, 1, keyword);
+      rankine = utils::logical(FLERR, arg[iarg + 1], false, lmp) == 1;
+      iarg += 2;
+    } else if (keyword == "growth") {
+      need(iarg, 1, keyword);
+      const std::string value = arg[iarg + 1];
+      if (value == "instant") damage_growth = DamageGrowth::INSTANT;
+      else if (value == "rate") damage_growth = DamageGrowth::RATE;
+      else error->all(FLERR, iarg + 1, "{}: growth must be instant or rate, got {}", kStyle, value);
+      iarg += 2;
+    } else if (keyword == "break") {
+      need(iarg, 1, keyword);
+      const std::string value = arg[iarg + 1];
+      if (value == "any") bond_break = BondBreak::ANY;
+      else if (value == "opening") bond_break = BondBreak::OPENING;
+      else error->all(FLERR, iarg + 1, "{}: break must be any or opening, got {}", kStyle, value);
+      iarg += 2;
+    } else if (keyword == "stretch") {
+      need(iarg, 1, keyword);
+      stretch_given = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (!(stretch_given > 0.0) || stretch_given > 1.0)
+        error->all(FLERR, iarg + 1, "{}: critical bond stretch must be in (0, 1], got {}", kStyle, arg[iarg + 1]);
+      iarg += 2;
+    } else if (keyword == "contact") {
+      need(iarg, 1, keyword);
+      contact_scale = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (!(contact_scale > 0.0) || contact_scale > 100.0)
+        error->all(FLERR, iarg + 1, "{}: contact stiffness scale must be in (0, 100], got {}", kStyle, arg[iarg + 1]);
+      iarg += 2;
     } else {
       error->all(FLERR, iarg,
                  "{}: unknown keyword {} (accepted: form, viscosity, artstress, xsph, plane, "
-                 "correction, eigmin, reinit)", kStyle, keyword);
+                 "correction, eigmin, reinit, damage, rankine, growth, break, stretch, contact)", kStyle, keyword);
     }
   }
+  if (!damage_on && (rankine || damage_growth != DamageGrowth::INSTANT || bond_break != BondBreak::ANY ||
+                     stretch_given > 0.0))
+    error->all(FLERR, "{}: keywords rankine, growth, break and stretch need the damage keyword "
+               "(damage sigma_t sigma_c)", kStyle);
+  if (damage_on) drucker_prager = DruckerPrager::fit(sigma_t, sigma_c, rankine);
   // materials already set keep their moduli but follow a changed plane state
   for (int t = 1; t <= ntypes_alloc; t++)
     if (solid_type[t])
@@ -206,8 +267,14 @@ void PairCSPMSolid::settings(int narg, char **arg)
 
 void PairCSPMSolid::coeff(int narg, char **arg)
 {
-  if (narg != 5)
-    error->all(FLERR, "pair_coeff for cspm/solid takes I J E nu rho0 (5 arguments), got {}", narg);
+  if (narg != 5 && narg != 6)
+    error->all(FLERR, "pair_coeff for cspm/solid takes I J E nu rho0 [unbreakable] (5 or 6 arguments), got {}", narg);
+  bool unbreakable = false;
+  if (narg == 6) {
+    if (std::string(arg[5]) != "unbreakable")
+      error->all(FLERR, 5, "pair_coeff cspm/solid: the optional 6th argument must be unbreakable, got {}", arg[5]);
+    unbreakable = true;
+  }
   if (!allocated) allocate();
   int ilo, ihi, jlo, jhi;
   utils::bounds(FLERR, arg[0], 1, atom->ntypes, ilo, ihi, error);
@@ -226,6 +293,7 @@ void PairCSPMSolid::coeff(int narg, char **arg)
   for (int i = ilo; i <= ihi; i++) {
     materials[i] = ElasticMaterial::make(E, nu, rho0, stress_state);
     solid_type[i] = 1;
+    unbreakable_type[i] = unbreakable ? 1 : 0;
     for (int j = i; j <= jhi; j++) setflag[i][j] = 1;
   }
 }
@@ -248,14 +316,22 @@ void PairCSPMSolid::init_style()
   for (int t = 1; t <= atom->ntypes; t++)
     if (solid_type[t] && !atom->rmass_flag && (!atom->mass_setflag || !atom->mass_setflag[t]))
       error->all(FLERR, "{}: mass of atom type {} is not set", kStyle, t);
+  if (damage_on) {
+    // default: the uniaxial tensile failure strain sigma_t/E of the stiffest solid type, so a
+    // bond along the load direction fails when its ends reach the tensile strength
+    double stiffest = 0.0;
+    for (int t = 1; t <= atom->ntypes; t++)
+      if (solid_type[t]) stiffest = std::fmax(stiffest, materials[t].youngs_modulus);
+    critical_stretch = stretch_given > 0.0 ? stretch_given : drucker_prager.tensile_strength / stiffest;
+  }
   neighbor->add_request(this, NeighConst::REQ_FULL);
 }
 
 double PairCSPMSolid::init_one(int i, int j)
 {
   if (!solid_type[i] || !solid_type[j])
-    error->all(FLERR, "{}: pair coefficients for types {} and {} are not set (pair_coeff I I E nu rho0)",
-               kStyle, solid_type[i] ? j : i, solid_type[i] ? j : i);
+    error->all(FLERR, "{}: no material for atom type {} (pair_coeff {} {} E nu rho0)", kStyle,
+               solid_type[i] ? j : i, solid_type[i] ? j : i, solid_type[i] ? j : i);
   setflag[i][j] = 1;
   return kernel.support_radius();
 }
@@ -279,6 +355,8 @@ void PairCSPMSolid::grow_work_arrays()
   memory->destroy(mass_of);
   memory->destroy(volume_of);
   memory->destroy(inverse_density);
+  memory->destroy(fragment_label);
+  memory->create(fragment_label, nmax_alloc, "cspm/solid:fragment_label");
   memory->create(mass_of, nmax_alloc, "cspm/solid:mass_of");
   memory->create(volume_of, nmax_alloc, "cspm/solid:volume_of");
   memory->create(inverse_density, nmax_alloc, "cspm/solid:inverse_density");
@@ -307,6 +385,11 @@ void PairCSPMSolid::compute(int eflag, int vflag)
   const bool advance = (update->setupflag == 0) && (update->whichflag == 1);
   const int nlocal = atom->nlocal;
 
+  if (damage_on) {
+    if (!fix->bonds_ready()) build_bonds();
+    if (neighbor->ago == 0 || static_cast<int>(bond_offset.size()) < nlocal + 1) rebuild_bond_flags();
+  }
+
   if (advance && reinit_every > 0 && update->ntimestep % reinit_every == 0) {
     reinitialise_density(atom->rho);
     comm_mode = CommMode::DENSITY;
@@ -323,12 +406,13 @@ void PairCSPMSolid::compute(int eflag, int vflag)
   }
 
   pass_gradients(density_for_volume, advance);
+  if (advance && damage_on) update_damage();
 
   comm_mode = CommMode::STATE;
   comm->forward_comm(this, kForwardState);
 
   prepare_stress();
-  pass_forces();
+  pass_forces(advance);
 }
 
 /* ---------------------------------------------------------------------------------------------
@@ -358,9 +442,11 @@ void PairCSPMSolid::reinitialise_density(const double *density)
     M[0][0] = vol_w;
     const int *jlist = firstneigh[i];
     const int jnum = numneigh[i];
+    const char *bonded = bond_slots(i);
     for (int jj = 0; jj < jnum; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
       if (!solid_type[type[j]]) continue;
+      if (bonded && !bonded[jj]) continue;
       const double d[3] = {x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]};
       const double rsq = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
       if (rsq >= support_sq) continue;
@@ -412,6 +498,7 @@ void PairCSPMSolid::reinitialise_density(const double *density)
     for (int jj = 0; jj < jnum; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
       if (!solid_type[type[j]]) continue;
+      if (bonded && !bonded[jj]) continue;
       const double d[3] = {x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]};
       const double rsq = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
       if (rsq >= support_sq) continue;
@@ -466,9 +553,11 @@ void PairCSPMSolid::pass_gradients(const double *density, bool advance)
     const double rho_i = density[i];
     const int *jlist = firstneigh[i];
     const int jnum = numneigh[i];
+    const char *bonded = bond_slots(i);
     for (int jj = 0; jj < jnum; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
       if (!solid_type[type[j]]) continue;
+      if (bonded && !bonded[jj]) continue;
       const double d[3] = {x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]};
       const double rsq = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
       if (rsq >= support_sq || rsq == 0.0) continue;
@@ -532,15 +621,13 @@ void PairCSPMSolid::prepare_stress()
   int *type = atom->type;
   double *rho = atom->rho;
   double **stress = fix->deviatoric_stress();
+  const double *damage = fix->damage();
   const int dim = domain->dimension;
   for (int i = 0; i < nall; i++) {
     if (!solid_type[type[i]]) continue;
     const double p = materials[type[i]].pressure(rho[i]);
     double sigma[6];
-    for (int k = 0; k < 6; k++) sigma[k] = stress[i][k];
-    sigma[XX] -= p;
-    sigma[YY] -= p;
-    if (stress_state != StressState::PLANE_STRESS) sigma[ZZ] -= p;
+    degraded_stress(stress[i], p, damage[i], stress_state == StressState::PLANE_STRESS, sigma);
     for (int k = 0; k < 6; k++) total_stress[i][k] = sigma[k];
     inverse_density[i] = 1.0 / rho[i];
     // sigma_i A_i^{-1} (row-major 3x3): the stress paired with the corrected gradient
@@ -559,7 +646,7 @@ void PairCSPMSolid::prepare_stress()
    pass 2: forces
 ------------------------------------------------------------------------------------------------ */
 
-void PairCSPMSolid::pass_forces()
+void PairCSPMSolid::pass_forces(bool advance)
 {
   double **x = atom->x;
   double **v = atom->v;
@@ -578,6 +665,11 @@ void PairCSPMSolid::pass_forces()
   int *ilist = list->ilist;
   int *numneigh = list->numneigh;
   int **firstneigh = list->firstneigh;
+  tagint *tag = atom->tag;
+  const double *damage = fix->damage();
+  const double contact_range = particle_spacing;
+  const double contact_area = domain->dimension == 2 ? 1.0 : particle_spacing;    // dx^(d-2)
+  const double broken_damage = 1.0 - 1.0e-6;
 
   dt_stable_local = 1.0e300;
   for (int ii = 0; ii < inum; ii++) {
@@ -592,9 +684,11 @@ void PairCSPMSolid::pass_forces()
     const double rho_i = rho[i];
     const double inv_rho_i = inverse_density[i];
     double acc[3] = {0.0, 0.0, 0.0};
+    double contact[3] = {0.0, 0.0, 0.0};
     double phi_max = 0.0;
     const int *jlist = firstneigh[i];
     const int jnum = numneigh[i];
+    char *bonded = damage_on ? bond_flag.data() + bond_offset[i] : nullptr;
     for (int jj = 0; jj < jnum; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
       const int jtype = type[j];
@@ -607,6 +701,40 @@ void PairCSPMSolid::pass_forces()
       kernel.value_and_derivative(r, w, dw);
       const double fac = dw / r;
       const double grad[3] = {fac * d[0], fac * d[1], fac * d[2]};
+      const double dvdx = (vest[i][0] - vest[j][0]) * d[0] + (vest[i][1] - vest[j][1]) * d[1] +
+          (vest[i][2] - vest[j][2]) * d[2];
+
+      if (bonded) {
+        // a bond breaks for good once either end is fully damaged (symmetric in i and j, so
+        // both owners decide alike without communication)
+        // (either end fully damaged, or stretched beyond the tensile failure strain)
+        if (bonded[jj] && advance &&
+            (std::fmax(damage[i], damage[j]) >= broken_damage ||
+             (!unbreakable_type[itype] && !unbreakable_type[jtype] &&
+              r > (1.0 + critical_stretch) * bond_length[bond_offset[i] + jj])) &&
+            (bond_break == BondBreak::ANY || dvdx > 0.0)) {
+          bonded[jj] = 0;
+          fix->remove_partner(i, tag[j]);
+        }
+        if (!bonded[jj]) {
+          // broken or never bonded: repulsive contact only (push, never pull), plus viscosity
+          if (r < contact_range) {
+            const double stiffness = contact_scale * contact_area * 0.5 *
+                (mat_i.youngs_modulus + materials[jtype].youngs_modulus);
+            const double magnitude = stiffness * (contact_range - r) / r;
+            for (int k = 0; k < 3; k++) contact[k] += magnitude * d[k];
+          }
+          if (viscous && dvdx < 0.0) {
+            const double phi = h * dvdx / (rsq + eta_sq);
+            const double c_mean = 0.5 * (mat_i.bulk_sound_speed + materials[jtype].bulk_sound_speed);
+            const double visc = (-visc_alpha * c_mean * phi + visc_beta * phi * phi) / (0.5 * (rho_i + rho[j]));
+            const double mj = mass_of[j];
+            for (int k = 0; k < 3; k++) acc[k] -= mj * visc * grad[k];
+            if (-phi > phi_max) phi_max = -phi;
+          }
+          continue;
+        }
+      }
       double gi[3], gpair[3];
       if (use_correction) {
         double gj[3];
@@ -643,8 +771,6 @@ void PairCSPMSolid::pass_forces()
       double T[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
       bool any_pair_term = false;
       if (viscous) {
-        const double dvdx = (vest[i][0] - vest[j][0]) * d[0] + (vest[i][1] - vest[j][1]) * d[1] +
-            (vest[i][2] - vest[j][2]) * d[2];
         if (dvdx < 0.0) {
           const double phi = h * dvdx / (rsq + eta_sq);
           const double c_mean = 0.5 * (mat_i.bulk_sound_speed + materials[jtype].bulk_sound_speed);
@@ -670,9 +796,9 @@ void PairCSPMSolid::pass_forces()
       }
     }
     const double mi = mass_of[i];
-    f[i][0] += mi * acc[0];
-    f[i][1] += mi * acc[1];
-    f[i][2] += mi * acc[2];
+    f[i][0] += mi * acc[0] + contact[0];
+    f[i][1] += mi * acc[1] + contact[1];
+    f[i][2] += mi * acc[2] + contact[2];
 
     const double speed = std::sqrt(v[i][0] * v[i][0] + v[i][1] * v[i][1] + v[i][2] * v[i][2]);
     const double signal = mat_i.longitudinal_speed + speed +
@@ -680,6 +806,159 @@ void PairCSPMSolid::pass_forces()
     const double dt_i = cfl_number * h / signal;
     if (dt_i < dt_stable_local) dt_stable_local = dt_i;
   }
+}
+
+/* ---------------------------------------------------------------------------------------------
+   bonds: initial solid neighbours within the support, stored by the fix (IDs + V_j W(r0))
+------------------------------------------------------------------------------------------------ */
+
+void PairCSPMSolid::build_bonds()
+{
+  double **x = atom->x;
+  int *type = atom->type;
+  tagint *tag = atom->tag;
+  const int nlocal = atom->nlocal;
+  const double support_sq = kernel.support_radius() * kernel.support_radius();
+  std::vector<std::vector<FixCSPMSolid::Bond>> partners(nlocal);
+  const int inum = list->inum;
+  for (int ii = 0; ii < inum; ii++) {
+    const int i = list->ilist[ii];
+    if (!solid_type[type[i]]) continue;
+    auto &mine = partners[i];
+    const int *jlist = list->firstneigh[i];
+    const int jnum = list->numneigh[i];
+    for (int jj = 0; jj < jnum; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      if (!solid_type[type[j]]) continue;
+      const double d[3] = {x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]};
+      const double rsq = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+      if (rsq >= support_sq) continue;
+      const double r = std::sqrt(rsq);
+      mine.push_back({tag[j], r, atom_mass(j) / atom->rho[j] * kernel.value(r)});
+    }
+    // periodic images of one partner share its ID: one bond (the nearest image), weights added
+    std::sort(mine.begin(), mine.end(), [](const FixCSPMSolid::Bond &a, const FixCSPMSolid::Bond &b) {
+      return a.partner < b.partner || (a.partner == b.partner && a.length < b.length);
+    });
+    std::vector<FixCSPMSolid::Bond> unique;
+    for (const auto &bond : mine) {
+      if (!unique.empty() && unique.back().partner == bond.partner) unique.back().weight += bond.weight;
+      else unique.push_back(bond);
+    }
+    mine.swap(unique);
+  }
+  fix->set_bonds(partners);
+}
+
+void PairCSPMSolid::rebuild_bond_flags()
+{
+  tagint *tag = atom->tag;
+  int *type = atom->type;
+  const int nlocal = atom->nlocal;
+  bond_offset.assign(nlocal + 1, 0);
+  int total = 0;
+  for (int i = 0; i < nlocal; i++) {
+    bond_offset[i] = total;
+    total += list->numneigh[i];
+  }
+  bond_offset[nlocal] = total;
+  bond_flag.assign(total, 0);
+  bond_length.assign(total, 0.0);
+  for (int i = 0; i < nlocal; i++) {
+    if (!solid_type[type[i]]) continue;
+    const int *jlist = list->firstneigh[i];
+    const int jnum = list->numneigh[i];
+    char *slots = bond_flag.data() + bond_offset[i];
+    double *lengths = bond_length.data() + bond_offset[i];
+    for (int jj = 0; jj < jnum; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      const int k = fix->find_partner(i, tag[j]);
+      slots[jj] = k >= 0 ? 1 : 0;
+      lengths[jj] = k >= 0 ? fix->bond_length(i, k) : 0.0;
+    }
+  }
+}
+
+/* ---------------------------------------------------------------------------------------------
+   damage onset on the (undegraded) trial stress after the stress update; owned atoms
+------------------------------------------------------------------------------------------------ */
+
+void PairCSPMSolid::update_damage()
+{
+  int *type = atom->type;
+  double *rho = atom->rho;
+  double **stress = fix->deviatoric_stress();
+  double *damage = fix->damage();
+  const bool plane_stress = stress_state == StressState::PLANE_STRESS;
+  const double dt = update->dt;
+  const double crack_length = kernel.support_radius();
+  const int inum = list->inum;
+  for (int ii = 0; ii < inum; ii++) {
+    const int i = list->ilist[ii];
+    if (!solid_type[type[i]] || unbreakable_type[type[i]] || damage[i] >= 1.0) continue;
+    double trial[6];
+    degraded_stress(stress[i], materials[type[i]].pressure(rho[i]), 0.0, plane_stress, trial);
+    if (!drucker_prager.fails(trial)) continue;
+    if (damage_growth == DamageGrowth::INSTANT) damage[i] = 1.0;
+    else damage[i] = grow_damage(damage[i], dt, 0.4 * materials[type[i]].longitudinal_speed, crack_length);
+  }
+}
+
+/* ---------------------------------------------------------------------------------------------
+   fragments: minimum-ID label propagation over intact bonds until nothing changes anywhere
+------------------------------------------------------------------------------------------------ */
+
+void PairCSPMSolid::fragment_labels(double *labels_out)
+{
+  grow_work_arrays();
+  int *type = atom->type;
+  tagint *tag = atom->tag;
+  const int nlocal = atom->nlocal;
+  const int nall = nlocal + atom->nghost;
+  double **x = atom->x;
+  const double support_sq = kernel.support_radius() * kernel.support_radius();
+  // fully damaged atoms belong to no fragment (label 0): they are the crushed material of a crack
+  const double *damage = fix->damage();
+  const double broken_damage = 1.0 - 1.0e-6;
+  for (int i = 0; i < nall; i++)
+    fragment_label[i] = (solid_type[type[i]] && !(damage_on && damage[i] >= broken_damage))
+        ? static_cast<double>(tag[i]) : 0.0;
+  if (damage_on && static_cast<int>(bond_offset.size()) < nlocal + 1) rebuild_bond_flags();
+  comm_mode = CommMode::FRAGMENT;
+  for (int iteration = 0;; iteration++) {
+    comm->forward_comm(this, 1);
+    int changed = 0;
+    for (int ii = 0; ii < list->inum; ii++) {
+      const int i = list->ilist[ii];
+      if (fragment_label[i] == 0.0) continue;
+      const int *jlist = list->firstneigh[i];
+      const int jnum = list->numneigh[i];
+      const char *bonded = bond_slots(i);
+      double smallest = fragment_label[i];
+      for (int jj = 0; jj < jnum; jj++) {
+        const int j = jlist[jj] & NEIGHMASK;
+        if (fragment_label[j] == 0.0) continue;
+        if (bonded) {
+          if (!bonded[jj]) continue;
+        } else {
+          const double d[3] = {x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]};
+          if (d[0] * d[0] + d[1] * d[1] + d[2] * d[2] >= support_sq) continue;
+        }
+        if (fragment_label[j] < smallest) smallest = fragment_label[j];
+      }
+      if (smallest < fragment_label[i]) {
+        fragment_label[i] = smallest;
+        changed = 1;
+      }
+    }
+    int any_changed = 0;
+    MPI_Allreduce(&changed, &any_changed, 1, MPI_INT, MPI_MAX, world);
+    if (!any_changed) break;
+    if (iteration > 10 * static_cast<int>(atom->natoms) + 10)
+      error->all(FLERR, "{}: fragment labelling did not converge", kStyle);
+  }
+  comm_mode = CommMode::STATE;
+  for (int i = 0; i < nlocal; i++) labels_out[i] = fragment_label[i];
 }
 
 /* ---------------------------------------------------------------------------------------------
@@ -693,13 +972,17 @@ int PairCSPMSolid::pack_forward_comm(int n, int *list_send, double *buf, int /*p
     for (int k = 0; k < n; k++) buf[m++] = volume_density[list_send[k]];
   } else if (comm_mode == CommMode::DENSITY) {
     for (int k = 0; k < n; k++) buf[m++] = atom->rho[list_send[k]];
+  } else if (comm_mode == CommMode::FRAGMENT) {
+    for (int k = 0; k < n; k++) buf[m++] = fragment_label[list_send[k]];
   } else {
     double **stress = fix->deviatoric_stress();
+    const double *damage = fix->damage();
     for (int k = 0; k < n; k++) {
       const int j = list_send[k];
       buf[m++] = atom->rho[j];
       for (int c = 0; c < 6; c++) buf[m++] = stress[j][c];
       for (int c = 0; c < 6; c++) buf[m++] = correction_inverse[j][c];
+      buf[m++] = damage[j];
     }
   }
   return m;
@@ -713,12 +996,16 @@ void PairCSPMSolid::unpack_forward_comm(int n, int first, double *buf)
     for (int i = first; i < last; i++) volume_density[i] = buf[m++];
   } else if (comm_mode == CommMode::DENSITY) {
     for (int i = first; i < last; i++) atom->rho[i] = buf[m++];
+  } else if (comm_mode == CommMode::FRAGMENT) {
+    for (int i = first; i < last; i++) fragment_label[i] = buf[m++];
   } else {
     double **stress = fix->deviatoric_stress();
+    double *damage = fix->damage();
     for (int i = first; i < last; i++) {
       atom->rho[i] = buf[m++];
       for (int c = 0; c < 6; c++) stress[i][c] = buf[m++];
       for (int c = 0; c < 6; c++) correction_inverse[i][c] = buf[m++];
+      damage[i] = buf[m++];
     }
   }
 }
@@ -730,24 +1017,30 @@ void PairCSPMSolid::unpack_forward_comm(int n, int first, double *buf)
 void PairCSPMSolid::write_restart_settings(FILE *fp)
 {
   const double h = kernel.smoothing_length();
-  const int ints[7] = {form == MomentumForm::DIFFERENCE, artstress_principal, static_cast<int>(stress_state),
-                       plane_keyword_given, use_correction, reinit_every, static_cast<int>(reinit_method)};
-  const double reals[9] = {h, particle_spacing, visc_alpha, visc_beta, artstress_eps,
-                           artstress_exponent, xsph_eps, eig_floor, cfl_number};
-  fwrite(ints, sizeof(int), 7, fp);
-  fwrite(reals, sizeof(double), 9, fp);
+  const int ints[kRestartInts] = {form == MomentumForm::DIFFERENCE, artstress_principal,
+                                  static_cast<int>(stress_state), plane_keyword_given, use_correction,
+                                  reinit_every, static_cast<int>(reinit_method), damage_on,
+                                  drucker_prager.rankine_cutoff, static_cast<int>(damage_growth),
+                                  static_cast<int>(bond_break)};
+  const double reals[kRestartReals] = {h, particle_spacing, visc_alpha, visc_beta, artstress_eps,
+                                       artstress_exponent, xsph_eps, eig_floor, cfl_number,
+                                       drucker_prager.tensile_strength,
+                                       drucker_prager.compressive_strength, contact_scale,
+                                       stretch_given};
+  fwrite(ints, sizeof(int), kRestartInts, fp);
+  fwrite(reals, sizeof(double), kRestartReals, fp);
 }
 
 void PairCSPMSolid::read_restart_settings(FILE *fp)
 {
-  int ints[7];
-  double reals[9];
+  int ints[kRestartInts];
+  double reals[kRestartReals];
   if (comm->me == 0) {
-    utils::sfread(FLERR, ints, sizeof(int), 7, fp, nullptr, error);
-    utils::sfread(FLERR, reals, sizeof(double), 9, fp, nullptr, error);
+    utils::sfread(FLERR, ints, sizeof(int), kRestartInts, fp, nullptr, error);
+    utils::sfread(FLERR, reals, sizeof(double), kRestartReals, fp, nullptr, error);
   }
-  MPI_Bcast(ints, 7, MPI_INT, 0, world);
-  MPI_Bcast(reals, 9, MPI_DOUBLE, 0, world);
+  MPI_Bcast(ints, kRestartInts, MPI_INT, 0, world);
+  MPI_Bcast(reals, kRestartReals, MPI_DOUBLE, 0, world);
   form = ints[0] ? MomentumForm::DIFFERENCE : MomentumForm::SYMMETRIC;
   artstress_principal = ints[1] != 0;
   stress_state = static_cast<StressState>(ints[2]);
@@ -765,13 +1058,19 @@ void PairCSPMSolid::read_restart_settings(FILE *fp)
   xsph_eps = reals[6];
   eig_floor = reals[7];
   cfl_number = reals[8];
+  damage_on = ints[7] != 0;
+  damage_growth = static_cast<DamageGrowth>(ints[9]);
+  bond_break = static_cast<BondBreak>(ints[10]);
+  contact_scale = reals[11];
+  stretch_given = reals[12];
+  if (damage_on) drucker_prager = DruckerPrager::fit(reals[9], reals[10], ints[8] != 0);
 }
 
 void PairCSPMSolid::write_restart(FILE *fp)
 {
   write_restart_settings(fp);
   for (int t = 1; t <= atom->ntypes; t++) {
-    const int flag = solid_type[t];
+    const int flag = solid_type[t] ? (unbreakable_type[t] ? 2 : 1) : 0;
     fwrite(&flag, sizeof(int), 1, fp);
     if (flag) {
       const double values[3] = {materials[t].youngs_modulus, materials[t].poisson_ratio,
@@ -795,6 +1094,7 @@ void PairCSPMSolid::read_restart(FILE *fp)
     MPI_Bcast(values, 3, MPI_DOUBLE, 0, world);
     materials[t] = ElasticMaterial::make(values[0], values[1], values[2], stress_state);
     solid_type[t] = 1;
+    unbreakable_type[t] = flag == 2 ? 1 : 0;
     for (int j = t; j <= atom->ntypes; j++) setflag[t][j] = 1;
   }
 }

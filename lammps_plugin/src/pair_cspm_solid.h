@@ -27,6 +27,7 @@
 #define ICECSPM_PAIR_CSPM_SOLID_H
 
 #include "kernel_quintic.h"
+#include "material_damage.h"
 #include "material_elastic.h"
 #include "pair.h"
 
@@ -65,9 +66,17 @@ class PairCSPMSolid : public LAMMPS_NS::Pair {
   double local_stable_timestep() const { return dt_stable_local; }
   double cfl() const { return cfl_number; }
   void set_cfl(double c) { cfl_number = c; }
+  bool damage_enabled() const { return damage_on; }
+  const DruckerPrager &strength() const { return drucker_prager; }
+  StressState stress_state_2d() const { return stress_state; }
+  // fragment ID (smallest atom ID of the connected set) through intact bonds, or through all
+  // solid neighbours within the support when damage is off; owned atoms, parallel
+  void fragment_labels(double *labels_out);
 
  private:
-  enum class CommMode { VOLUME_DENSITY, DENSITY, STATE };
+  enum class CommMode { VOLUME_DENSITY, DENSITY, STATE, FRAGMENT };
+  enum class DamageGrowth { INSTANT, RATE };
+  enum class BondBreak { ANY, OPENING };
 
   // settings
   QuinticKernel kernel;
@@ -85,11 +94,26 @@ class PairCSPMSolid : public LAMMPS_NS::Pair {
   int reinit_every = 0;
   DensityReinit reinit_method = DensityReinit::NONE;
   double cfl_number = 0.25;
+  bool damage_on = false;
+  DruckerPrager drucker_prager;
+  DamageGrowth damage_growth = DamageGrowth::INSTANT;
+  BondBreak bond_break = BondBreak::ANY;
+  double contact_scale = 1.0;
+
+  // bond state of each neighbour-list slot (1 intact), rebuilt from the fix's partner lists
+  // whenever the neighbour list is rebuilt
+  std::vector<char> bond_flag;
+  std::vector<int> bond_offset;    // per owned atom, start of its slots in bond_flag
+  std::vector<double> bond_length;  // initial length r0 of the bond in each intact slot
+  double critical_stretch = 0.0;    // bond breaks when r/r0 - 1 exceeds it
+  double stretch_given = 0.0;       // from the stretch keyword (0: default sigma_t/E)
+  double *fragment_label = nullptr;
 
   // per type
   int ntypes_alloc = 0;
   std::vector<ElasticMaterial> materials;
   std::vector<char> solid_type;
+  std::vector<char> unbreakable_type;    // never damaged (grips, clamps, structures)
 
   // per atom (local + ghost), pair-private work arrays
   int nmax_alloc = 0;
@@ -109,11 +133,15 @@ class PairCSPMSolid : public LAMMPS_NS::Pair {
   double dt_stable_local = 0.0;
 
   void allocate();
+  void build_bonds();
+  void rebuild_bond_flags();
+  const char *bond_slots(int i) const { return damage_on ? bond_flag.data() + bond_offset[i] : nullptr; }
+  void update_damage();
   void grow_work_arrays();
   void reinitialise_density(const double *density);
   void pass_gradients(const double *density, bool advance);
   void prepare_stress();
-  void pass_forces();
+  void pass_forces(bool advance);
   double atom_mass(int i) const;
   // f^n of the artificial stress, f = W(r)/W(dx): repeated products for integer n (Gray's 4)
   double artstress_factor(double f) const

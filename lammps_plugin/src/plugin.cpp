@@ -5,6 +5,8 @@
 
 #include "plugin_abi.h"
 
+#include "compute_cspm_atom.h"
+#include "compute_cspm_fragment_atom.h"
 #include "fix_cspm_solid.h"
 #include "pair_cspm_solid.h"
 
@@ -28,6 +30,16 @@ void *create_pair_cspm_solid(void *lmp)
 void *create_fix_cspm_solid(void *lmp, int narg, char **arg)
 {
   return new FixCSPMSolid(static_cast<LAMMPS_NS::LAMMPS *>(lmp), narg, arg);
+}
+
+void *create_compute_cspm_atom(void *lmp, int narg, char **arg)
+{
+  return new ComputeCSPMAtom(static_cast<LAMMPS_NS::LAMMPS *>(lmp), narg, arg);
+}
+
+void *create_compute_cspm_fragment_atom(void *lmp, int narg, char **arg)
+{
+  return new ComputeCSPMFragmentAtom(static_cast<LAMMPS_NS::LAMMPS *>(lmp), narg, arg);
 }
 
 }    // namespace
@@ -60,5 +72,17 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
   plugin.name = "cspm/solid";
   plugin.info = "state and time integration of the CSPM solid (icecspm)";
   plugin.creator.v2 = &icecspm::create_fix_cspm_solid;
+  reg(&plugin, lmp);
+
+  plugin.style = "compute";
+  plugin.name = "cspm/atom";
+  plugin.info = "per-atom damage, integrity, von Mises and principal stress (icecspm)";
+  plugin.creator.v2 = &icecspm::create_compute_cspm_atom;
+  reg(&plugin, lmp);
+
+  plugin.style = "compute";
+  plugin.name = "cspm/fragment/atom";
+  plugin.info = "fragment ID through intact bonds (icecspm)";
+  plugin.creator.v2 = &icecspm::create_compute_cspm_fragment_atom;
   reg(&plugin, lmp);
 }

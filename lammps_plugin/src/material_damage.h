@@ -1,0 +1,94 @@
+// SPDX-License-Identifier: GPL-2.0-only
+// icecspm: brittle damage onset for ice (physics.md §4.2 and §4.5).
+//
+// Drucker-Prager surface fitted to the uniaxial tensile and compressive strengths:
+//   F(sigma) = sqrt(J2) + alpha I1 - k,
+//   alpha = (sigma_c - sigma_t) / (sqrt(3) (sigma_c + sigma_t)),
+//   k     = 2 sigma_c sigma_t / (sqrt(3) (sigma_c + sigma_t)),
+// so that F = 0 exactly in uniaxial tension at sigma_t and in uniaxial compression at sigma_c
+// (2.4 and 4 MPa in the paper: alpha = 0.14434, k = 1.7321 MPa; equibiaxial tension then fails
+// at 2.0 MPa). An optional Rankine cut-off adds sigma_1 >= sigma_t.
+// Damage growth: instant (D = 1 at onset) or rate-limited, d(D^{1/3})/dt = c_g / R_s with
+// c_g = 0.4 c_p and R_s = 3h (Grady-Kipp / Benz-Asphaug crack speed), while F >= 0.
+// Degradation: s -> (1 - D) s, p -> (1 - D) p for p < 0 (tension); compressive p is kept.
+// Header-only, no LAMMPS dependency.
+
+#ifndef ICECSPM_MATERIAL_DAMAGE_H
+#define ICECSPM_MATERIAL_DAMAGE_H
+
+#include "sym_tensor.h"
+
+#include <cmath>
+
+namespace icecspm {
+
+struct DruckerPrager {
+  double tensile_strength = 0.0;
+  double compressive_strength = 0.0;
+  double alpha = 0.0;
+  double cohesion = 0.0;    // k
+  bool rankine_cutoff = false;
+
+  static DruckerPrager fit(double sigma_t, double sigma_c, bool rankine)
+  {
+    DruckerPrager dp;
+    dp.tensile_strength = sigma_t;
+    dp.compressive_strength = sigma_c;
+    const double sqrt3 = std::sqrt(3.0);
+    dp.alpha = (sigma_c - sigma_t) / (sqrt3 * (sigma_c + sigma_t));
+    dp.cohesion = 2.0 * sigma_c * sigma_t / (sqrt3 * (sigma_c + sigma_t));
+    dp.rankine_cutoff = rankine;
+    return dp;
+  }
+
+  // yield function of a total stress (6 components, tension positive); >= 0 means failure
+  double yield_function(const double sigma[6]) const
+  {
+    const double i1 = sigma[XX] + sigma[YY] + sigma[ZZ];
+    const double mean = i1 / 3.0;
+    double dev[6];
+    for (int k = 0; k < 6; k++) dev[k] = sigma[k];
+    dev[XX] -= mean;
+    dev[YY] -= mean;
+    dev[ZZ] -= mean;
+    const double j2 = 0.5 * sym_double_dot(dev);
+    return std::sqrt(j2) + alpha * i1 - cohesion;
+  }
+
+  bool fails(const double sigma[6]) const
+  {
+    if (yield_function(sigma) >= 0.0) return true;
+    if (rankine_cutoff) {
+      double lambda[3], q[3][3];
+      sym_eigen(sigma, lambda, q);
+      const double s1 = std::fmax(lambda[0], std::fmax(lambda[1], lambda[2]));
+      if (s1 >= tensile_strength) return true;
+    }
+    return false;
+  }
+};
+
+// new damage after one step of rate-limited growth: (D^{1/3} + dt c_g / R_s)^3, capped at 1
+inline double grow_damage(double damage, double dt, double crack_speed, double crack_length)
+{
+  double cube_root = std::cbrt(damage) + dt * crack_speed / crack_length;
+  if (cube_root >= 1.0) return 1.0;
+  return cube_root * cube_root * cube_root;
+}
+
+// degraded total stress: (1-D) s - p_eff I, p_eff = (1-D) p for p < 0 (tension), p otherwise.
+// plane_stress: no pressure in zz.
+inline void degraded_stress(const double deviatoric[6], double p, double damage, bool plane_stress,
+                            double sigma[6])
+{
+  const double keep = 1.0 - damage;
+  const double p_eff = p < 0.0 ? keep * p : p;
+  for (int k = 0; k < 6; k++) sigma[k] = keep * deviatoric[k];
+  sigma[XX] -= p_eff;
+  sigma[YY] -= p_eff;
+  if (!plane_stress) sigma[ZZ] -= p_eff;
+}
+
+}    // namespace icecspm
+
+#endif
