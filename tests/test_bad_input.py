@@ -75,6 +75,15 @@ def test_good_deck_runs():
         (PAIR + " eigmin 0", r"eigmin must be in \(0, 1\]"),
         (PAIR + " reinit -5 shepard", r"reinit period N must be >= 0"),
         (PAIR + " reinit 20 average", r"reinit method must be shepard, mls or none"),
+        (PAIR + " damage 0 4e6", r"damage tensile strength sigma_t must be > 0 Pa"),
+        (PAIR + " damage 2.4e6 -4e6", r"damage compressive strength sigma_c must be > 0 Pa"),
+        (PAIR + " damage 4e6 2.4e6", r"the Drucker-Prager fit needs sigma_t < sigma_c"),
+        (PAIR + " damage 2.4e6", r"missing argument"),
+        (PAIR + " damage 2.4e6 4e6 growth slow", r"growth must be instant or rate, got slow"),
+        (PAIR + " damage 2.4e6 4e6 break sometimes", r"break must be any or opening"),
+        (PAIR + " damage 2.4e6 4e6 stretch 0", r"critical bond stretch must be in \(0, 1\]"),
+        (PAIR + " damage 2.4e6 4e6 contact 0", r"contact stiffness scale must be in \(0, 100\]"),
+        (PAIR + " growth rate", r"keywords rankine, growth, break and stretch need the damage keyword"),
     ],
 )
 def test_pair_style_arguments(pair, pattern):
@@ -89,7 +98,8 @@ def test_pair_style_arguments(pair, pattern):
         ("pair_coeff * * 4e9 0.5 917", r"Poisson ratio nu must be in \(-1, 0.5\)"),
         ("pair_coeff * * 4e9 -1 917", r"Poisson ratio nu must be in \(-1, 0.5\)"),
         ("pair_coeff * * 4e9 0.3 0", r"reference density rho0 must be > 0"),
-        ("pair_coeff * * 4e9 0.3", r"takes I J E nu rho0 \(5 arguments\)"),
+        ("pair_coeff * * 4e9 0.3", r"takes I J E nu rho0 \[unbreakable\] \(5 or 6 arguments\)"),
+        ("pair_coeff * * 4e9 0.3 917 rigid", r"optional 6th argument must be unbreakable, got rigid"),
     ],
 )
 def test_pair_coeff_arguments(coeff, pattern):

@@ -103,7 +103,7 @@ void PairCSPMSolid::settings(int narg, char **arg)
   // defaults
   form = MomentumForm::SYMMETRIC;
   visc_alpha = visc_beta = 1.0;
-  artstress_eps = 0.3;
+  artstress_eps = 0.0;    // off by default: measured to destabilise quasi-static tension (docs)
   set_artstress_exponent(4.0);
   artstress_principal = true;
   xsph_eps = 0.5;

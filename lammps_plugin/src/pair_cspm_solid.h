@@ -84,7 +84,7 @@ class PairCSPMSolid : public LAMMPS_NS::Pair {
   double kernel_at_spacing = 0.0;    // W(dx), for f_ij = W(r)/W(dx)
   MomentumForm form = MomentumForm::SYMMETRIC;
   double visc_alpha = 1.0, visc_beta = 1.0;
-  double artstress_eps = 0.3, artstress_exponent = 4.0;
+  double artstress_eps = 0.0, artstress_exponent = 4.0;
   bool artstress_principal = true;
   double xsph_eps = 0.5;
   StressState stress_state = StressState::THREE_D;

@@ -175,7 +175,9 @@ class SolidCase(CaseBase):
     h_over_dx: float = param(1.2, SRC_TABLE1 + ": h_over_dx", lo=0.5, hi=3.0)
     alpha: float = param(1.0, SRC_STYLE + " (Gray et al. 2001 value)", lo=0.0)
     beta: float = param(1.0, SRC_STYLE + " (Gray et al. 2001 value)", lo=0.0)
-    eps_r: float = param(0.3, SRC_STYLE + " (Gray et al. 2001 value)", lo=0.0)
+    eps_r: float = param(0.0, SRC_STYLE + ": artificial stress off (measured to destabilise "
+                         "quasi-static tension and to do unaccounted work with the CSPM scheme; "
+                         "docs/pair_cspm_solid.rst)", lo=0.0, hi=1.0)
     n_as: float = param(4.0, SRC_STYLE + " (Gray et al. 2001 value)", lo=0.0, lo_open=True)
     as_frame: str = param("principal", SRC_STYLE + "; physics.md §3.5",
                           choices=("principal", "component"))
@@ -600,6 +602,7 @@ class OscillatingPlate(SolidCase):
     thickness: float = param(0.02, SRC_GRAY + ": H", lo=0.0, lo_open=True)
     clamp_fraction: float = param(0.25, SRC_GRAY + ": clamped over L/4 inside the wall",
                                   lo=0.0, hi=1.0, lo_open=True)
+    eps_r: float = param(0.3, SRC_GRAY + ": artificial stress eps = 0.3, n = 4", lo=0.0, hi=1.0)
     vf: float = param(0.01, "physics.md §9.1: V_f <= 0.01 for the linear check", lo=0.0,
                       hi=0.05, lo_open=True)
     dx: float = param(0.004, "lead's brief: quick 0.004 (5 through H), paper 0.002 (Gray)",
@@ -696,6 +699,8 @@ class Rings(SolidCase):
     r_inner: float = param(0.03, SRC_GRAY, lo=0.0, lo_open=True)
     r_outer: float = param(0.04, SRC_GRAY, lo=0.0, lo_open=True)
     centre: float = param(0.041, SRC_GRAY + ": centres at +-0.041 m", lo=0.0, lo_open=True)
+    eps_r: float = param(0.3, SRC_GRAY + ": artificial stress eps = 0.3, n = 4 (the "
+                         "comparison run sets 0)", lo=0.0, hi=1.0)
     u_over_c0: float = param(0.059, SRC_GRAY + ": each ring at 0.059 c0", lo=0.0, hi=0.2)
     t_final: float = param(3e-4, "run past the rebound: the impact lasts about r_o/u = 1.7e-4 s, "
                            "t_f ~ 1.8 r_o/u; physics.md §9.2's 5e-5 s (PySPH demo length) ends "
