@@ -543,9 +543,14 @@ void PairCSPMSolid::pass_gradients(const double *density, bool advance)
     volume_of[i] = solid_type[type[i]] ? mass_of[i] / density[i] : 0.0;
   }
 
+  const int nlocal = atom->nlocal;
+  kernels_begin.assign(nlocal, 0);
+  kernels_end.assign(nlocal, 0);
+  neighbour_kernels.clear();
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
     const int itype = type[i];
+    kernels_begin[i] = kernels_end[i] = static_cast<int>(neighbour_kernels.size());
     if (!solid_type[itype]) continue;
     double A[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
     double B[3][3] = {{0.0}};
@@ -557,14 +562,16 @@ void PairCSPMSolid::pass_gradients(const double *density, bool advance)
     for (int jj = 0; jj < jnum; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
       if (!solid_type[type[j]]) continue;
-      if (bonded && !bonded[jj]) continue;
       const double d[3] = {x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]};
       const double rsq = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
       if (rsq >= support_sq || rsq == 0.0) continue;
       const double r = std::sqrt(rsq);
       double w, dw;
       kernel.value_and_derivative(r, w, dw);
-      const double vfac = volume_of[j] * dw / r;    // V_j W'/r ; grad_i W_ij = (W'/r) d
+      const double dw_over_r = dw / r;
+      neighbour_kernels.push_back({j, jj, w, dw_over_r});
+      if (bonded && !bonded[jj]) continue;
+      const double vfac = volume_of[j] * dw_over_r;    // V_j W'/r ; grad_i W_ij = (W'/r) d
       correction_add(A, vfac, d);
       const double dv[3] = {vest[j][0] - vest[i][0], vest[j][1] - vest[i][1], vest[j][2] - vest[i][2]};
       for (int a = 0; a < 3; a++)
@@ -576,6 +583,7 @@ void PairCSPMSolid::pass_gradients(const double *density, bool advance)
         xs[2] += xw * dv[2];
       }
     }
+    kernels_end[i] = static_cast<int>(neighbour_kernels.size());
     double *ainv = correction_inverse[i];
     if (use_correction) {
       if (dim == 2) correction_inverse_2d(A, eig_floor, ainv);
@@ -654,7 +662,6 @@ void PairCSPMSolid::pass_forces(bool advance)
   double **f = atom->f;
   int *type = atom->type;
   double *rho = atom->rho;
-  const double support_sq = kernel.support_radius() * kernel.support_radius();
   const double h = kernel.smoothing_length();
   const double eta_sq = 0.01 * h * h;
   const bool viscous = (visc_alpha > 0.0 || visc_beta > 0.0);
@@ -663,8 +670,6 @@ void PairCSPMSolid::pass_forces(bool advance)
   const double inv_w_dx = 1.0 / kernel_at_spacing;
   const int inum = list->inum;
   int *ilist = list->ilist;
-  int *numneigh = list->numneigh;
-  int **firstneigh = list->firstneigh;
   tagint *tag = atom->tag;
   const double *damage = fix->damage();
   const double contact_range = particle_spacing;
@@ -686,28 +691,26 @@ void PairCSPMSolid::pass_forces(bool advance)
     double acc[3] = {0.0, 0.0, 0.0};
     double contact[3] = {0.0, 0.0, 0.0};
     double phi_max = 0.0;
-    const int *jlist = firstneigh[i];
-    const int jnum = numneigh[i];
     char *bonded = damage_on ? bond_flag.data() + bond_offset[i] : nullptr;
-    for (int jj = 0; jj < jnum; jj++) {
-      const int j = jlist[jj] & NEIGHMASK;
+    const NeighbourKernel *first = neighbour_kernels.data() + kernels_begin[i];
+    const NeighbourKernel *last = neighbour_kernels.data() + kernels_end[i];
+    for (const NeighbourKernel *nk = first; nk != last; ++nk) {
+      const int j = nk->j;
+      const int jj = nk->slot;
       const int jtype = type[j];
-      if (!solid_type[jtype]) continue;
       const double d[3] = {x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]};
       const double rsq = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
-      if (rsq >= support_sq || rsq == 0.0) continue;
-      const double r = std::sqrt(rsq);
-      double w, dw;
-      kernel.value_and_derivative(r, w, dw);
-      const double fac = dw / r;
+      const double w = nk->w;
+      const double fac = nk->dw_over_r;
       const double grad[3] = {fac * d[0], fac * d[1], fac * d[2]};
       const double dvdx = (vest[i][0] - vest[j][0]) * d[0] + (vest[i][1] - vest[j][1]) * d[1] +
           (vest[i][2] - vest[j][2]) * d[2];
 
       if (bonded) {
-        // a bond breaks for good once either end is fully damaged (symmetric in i and j, so
-        // both owners decide alike without communication)
-        // (either end fully damaged, or stretched beyond the tensile failure strain)
+        // a bond breaks for good once either end is fully damaged or it is stretched beyond
+        // the tensile failure strain (symmetric in i and j, so both owners decide alike
+        // without communication)
+        const double r = std::sqrt(rsq);
         if (bonded[jj] && advance &&
             (std::fmax(damage[i], damage[j]) >= broken_damage ||
              (!unbreakable_type[itype] && !unbreakable_type[jtype] &&

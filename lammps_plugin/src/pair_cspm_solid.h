@@ -128,6 +128,17 @@ class PairCSPMSolid : public LAMMPS_NS::Pair {
   double *volume_of = nullptr;              // V_i = m_i / rho_i with the pass-1 density
   double *inverse_density = nullptr;        // 1 / rho_i (current density, pass 2)
 
+  // solid neighbours inside the support of each owned atom, with the kernel evaluated once per
+  // step in pass 1 and reused by pass 2 (positions do not change between the passes)
+  struct NeighbourKernel {
+    int j;              // neighbour index (owned or ghost)
+    int slot;           // index in the neighbour list of i (bond flags)
+    double w;           // W(r_ij)
+    double dw_over_r;   // W'(r_ij) / r_ij
+  };
+  std::vector<NeighbourKernel> neighbour_kernels;
+  std::vector<int> kernels_begin, kernels_end;    // per owned atom
+
   FixCSPMSolid *fix = nullptr;
   CommMode comm_mode = CommMode::STATE;
   double dt_stable_local = 0.0;
