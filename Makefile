@@ -45,10 +45,18 @@ venv: $(DEPS_STAMP)
 
 # Fast inner loop for C++ work: rebuild the .so and install it (and _build_info.py) where the
 # editable install looks for it.  New/removed .cpp files are picked up (CONFIGURE_DEPENDS).
+# The .so is staged and then renamed into place: overwriting it in place would crash LAMMPS
+# runs that have it mapped (a running test or simulation).
 plugin:
 	@test -f $(BUILD_DIR)/CMakeCache.txt || { echo "run 'make venv' once first"; exit 1; }
 	$(BIN)/cmake --build $(BUILD_DIR)
-	$(BIN)/cmake --install $(BUILD_DIR) --prefix $$($(VPY) -c 'import sysconfig; print(sysconfig.get_path("platlib"))')
+	rm -rf $(BUILD_DIR)/stage
+	$(BIN)/cmake --install $(BUILD_DIR) --prefix $(BUILD_DIR)/stage
+	platlib=$$($(VPY) -c 'import sysconfig; print(sysconfig.get_path("platlib"))'); \
+	  for f in $$(cd $(BUILD_DIR)/stage && find . -type f); do \
+	    mkdir -p "$$platlib/$$(dirname $$f)"; \
+	    cp "$(BUILD_DIR)/stage/$$f" "$$platlib/$$f.new" && mv -f "$$platlib/$$f.new" "$$platlib/$$f"; \
+	  done
 
 demo: venv
 	$(BIN)/icecspm run oscillating-plate --resolution quick
