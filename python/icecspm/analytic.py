@@ -4,12 +4,18 @@
 Everything here is pure numpy/scipy and is the *independent* side of every validation row:
 the numbers are computed from a case's own input parameters, never typed in.
 Formulas and provenance: ``shared/spec/physics.md`` §1 (kernel), §3.2-3.3 (moduli, 2D),
-§3.8 (time step), §9.1 (cantilever plate), §9.3 (wave speeds).
+§3.8 (time step), §9.1 (cantilever plate), §9.3 (wave speeds); ice engineering references:
+§5.1-5.2 (foundation forces, paper Eqs. 22-23), §6 (slope force split, beam on an elastic
+foundation, breaking force and length, paper Eqs. 1-7), §7 (flexural strength, paper Eq. 21),
+§8.2 (Lindqvist's level-ice resistance).
+
+Units are SI throughout; 2D quantities are per metre width (b = 1 m).
 """
 
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
 
 import numpy as np
 from scipy.optimize import brentq
@@ -37,6 +43,27 @@ __all__ = [
     "cantilever_velocity",
     "free_free_bar_period",
     "free_free_bar_mode",
+    "G_GRAVITY",
+    "slope_force_ratio",
+    "slope_horizontal_force",
+    "flexural_rigidity",
+    "foundation_modulus",
+    "characteristic_length",
+    "hetenyi_lambda",
+    "breaking_length",
+    "breaking_force",
+    "hetenyi_deflection",
+    "hetenyi_moment",
+    "hetenyi_central_deflection",
+    "flexural_strength",
+    "flexural_failure_load",
+    "ice_draft",
+    "ice_freeboard",
+    "foundation_saturation",
+    "foundation_pressure",
+    "LindqvistResistance",
+    "lindqvist_resistance",
+    "submersion_resistance_slope",
 ]
 
 #: Support of the quintic spline in units of h (physics.md §1.1).
@@ -223,3 +250,248 @@ def free_free_bar_period(L: float, c: float) -> float:
 def free_free_bar_mode(x, L: float):
     """Fundamental free-free mode shape cos(pi x / L), x from the left end."""
     return np.cos(np.pi * np.asarray(x, dtype=float) / L)
+
+
+# =========================================================================== ice engineering
+#: Gravity [m/s^2] of every hand-checked number in physics.md (k = rho_w g = 10 055 N/m^3 for
+#: rho_w = 1025 kg/m^3).
+G_GRAVITY = 9.81
+
+
+def _positive(**kw) -> None:
+    for name, val in kw.items():
+        if not (isinstance(val, (int, float)) and math.isfinite(val) and val > 0):
+            raise IcecspmError(f"{name} must be a finite number > 0, got {val!r}")
+
+
+# --------------------------------------------------------------------------- slope (§6.3)
+def slope_force_ratio(alpha_deg: float, mu: float = 0.0) -> float:
+    """F_h / F_v = (sin a + mu cos a) / (cos a - mu sin a) (paper Eqs. 1-2, physics.md §6.3).
+
+    Ice sliding up a slope of angle ``alpha_deg`` [deg] with hull-ice friction ``mu``:
+    0.466 (mu = 0), 0.529 (0.05), 0.594 (0.1), 0.663 (0.15) at 25 deg.
+    """
+    if not 0.0 < alpha_deg < 90.0:
+        raise IcecspmError(f"slope angle must be in (0, 90) deg, got {alpha_deg}")
+    if mu < 0.0:
+        raise IcecspmError(f"friction coefficient mu must be >= 0, got {mu}")
+    a = math.radians(alpha_deg)
+    den = math.cos(a) - mu * math.sin(a)
+    if den <= 0.0:
+        raise IcecspmError(f"mu = {mu} >= cot(alpha) = {1.0 / math.tan(a):.4g}: the ice "
+                           "cannot slide up the slope (self-locking), F_h/F_v is unbounded")
+    return (math.sin(a) + mu * math.cos(a)) / den
+
+
+def slope_horizontal_force(F_v: float, alpha_deg: float, mu: float = 0.0) -> float:
+    """F_h = F_v (sin a + mu cos a) / (cos a - mu sin a) (paper Eqs. 1-2)."""
+    return F_v * slope_force_ratio(alpha_deg, mu)
+
+
+# --------------------------------------------------------------------------- beam (§6.1-6.2)
+def flexural_rigidity(E: float, h: float, b: float = 1.0, nu: float | None = None) -> float:
+    """EI of a beam of width b and thickness h, I = b h^3 / 12 [N m^2].
+
+    ``nu`` given: the plate (plane strain) rigidity E/(1 - nu^2) I instead of the beam's E I.
+    Table 1 per metre: 3.3333e8 (E = 4 GPa), 3.6630e8 with nu = 0.3 (physics.md §6.2).
+    """
+    _positive(E=E, h=h, b=b)
+    e_eff = E
+    if nu is not None:
+        _check_material(E, nu)
+        e_eff = E / (1.0 - nu * nu)
+    return e_eff * b * h**3 / 12.0
+
+
+def foundation_modulus(rho_w: float, b: float = 1.0, g: float = G_GRAVITY) -> float:
+    """Winkler foundation modulus per unit length of beam, k = rho_w g b [N/m^2]."""
+    _positive(rho_w=rho_w, b=b, g=g)
+    return rho_w * g * b
+
+
+def characteristic_length(EI: float, k: float) -> float:
+    """l = (EI/k)^(1/4) [m], the L_b of paper Eqs. 4-6 (physics.md §6.1: not 1/lambda)."""
+    _positive(EI=EI, k=k)
+    return (EI / k) ** 0.25
+
+
+def hetenyi_lambda(EI: float, k: float) -> float:
+    """Hetenyi's lambda = (k / (4 EI))^(1/4) [1/m]; 1/lambda = sqrt(2) l."""
+    _positive(EI=EI, k=k)
+    return (k / (4.0 * EI)) ** 0.25
+
+
+def breaking_length(EI: float, k: float) -> float:
+    """Distance of the maximum moment from an end-loaded edge, x* = pi/(4 lambda)
+    = (sqrt(2) pi / 4) (EI/k)^(1/4) (paper Eq. 7 as corrected in physics.md §6.1).
+
+    Table 1 per metre: 14.99 m with E, 15.35 m with E/(1 - nu^2) (physics.md §6.2).
+    """
+    return math.pi / (4.0 * hetenyi_lambda(EI, k))
+
+
+def breaking_force(sigma_f: float, h: float, l: float, b: float = 1.0) -> float:
+    """Vertical edge force that breaks the sheet, F_v = sigma_f b h^2 e^(pi/4) / (6 l)
+    (paper Eq. 6), l = (EI/k)^(1/4).  27.09 kN/m for Table 1 with E at 1 MPa."""
+    _positive(sigma_f=sigma_f, h=h, l=l, b=b)
+    return sigma_f * b * h * h * math.exp(math.pi / 4.0) / (6.0 * l)
+
+
+def hetenyi_deflection(x, P: float, EI: float, k: float):
+    """Semi-infinite beam on a Winkler foundation, end load P (positive into the foundation):
+    w(x) = (2 P lambda / k) e^(-lambda x) cos(lambda x), x >= 0 from the loaded end."""
+    lam = hetenyi_lambda(EI, k)
+    x = np.asarray(x, dtype=float)
+    return 2.0 * P * lam / k * np.exp(-lam * x) * np.cos(lam * x)
+
+
+def hetenyi_moment(x, P: float, EI: float, k: float):
+    """Bending moment of the end-loaded semi-infinite beam, M(x) = -(P/lambda) e^(-lambda x)
+    sin(lambda x); |M| is largest at x* = pi/(4 lambda), M_max = 0.3224 P/lambda."""
+    lam = hetenyi_lambda(EI, k)
+    x = np.asarray(x, dtype=float)
+    return -P / lam * np.exp(-lam * x) * np.sin(lam * x)
+
+
+def hetenyi_central_deflection(x, P: float, EI: float, k: float):
+    """Infinite beam, central load P: w(x) = (P lambda / (2k)) e^(-lambda|x|)
+    (cos(lambda x) + sin(lambda|x|)) (physics.md §9.5); M(0) = P/(4 lambda)."""
+    lam = hetenyi_lambda(EI, k)
+    ax = np.abs(np.asarray(x, dtype=float)) * lam
+    return P * lam / (2.0 * k) * np.exp(-ax) * (np.cos(ax) + np.sin(ax))
+
+
+# --------------------------------------------------------------------------- 3PB (§7.3)
+def flexural_strength(P: float, L0: float, b: float, h: float) -> float:
+    """Three-point bending flexural strength sigma = 3 P L0 / (2 b h^2) (paper Eq. 21).
+
+    2624 Pa per newton for the 70 x 70 mm beam on L0 = 0.6 m (physics.md §7.3)."""
+    _positive(L0=L0, b=b, h=h)
+    if not math.isfinite(P):
+        raise IcecspmError(f"load P must be finite, got {P!r}")
+    return 3.0 * P * L0 / (2.0 * b * h * h)
+
+
+def flexural_failure_load(sigma_f: float, L0: float, b: float, h: float) -> float:
+    """Inverse of Eq. 21: P_f = 2 sigma_f b h^2 / (3 L0); 952.8 N at 2.5 MPa, L0 = 0.6 m."""
+    _positive(sigma_f=sigma_f, L0=L0, b=b, h=h)
+    return 2.0 * sigma_f * b * h * h / (3.0 * L0)
+
+
+# --------------------------------------------------------------------------- foundation (§5)
+def _check_densities(h_i: float, rho_i: float, rho_w: float) -> None:
+    _positive(h_i=h_i, rho_i=rho_i, rho_w=rho_w)
+    if rho_i >= rho_w:
+        raise IcecspmError(f"rho_i = {rho_i} must be < rho_w = {rho_w} (floating ice)")
+
+
+def ice_draft(h_i: float, rho_i: float, rho_w: float) -> float:
+    """Hydrostatic draft d0 = (rho_i/rho_w) h_i; 0.8946 m for Table 1."""
+    _check_densities(h_i, rho_i, rho_w)
+    return rho_i / rho_w * h_i
+
+
+def ice_freeboard(h_i: float, rho_i: float, rho_w: float) -> float:
+    """Freeboard (1 - rho_i/rho_w) h_i; 0.1054 m for Table 1."""
+    return h_i - ice_draft(h_i, rho_i, rho_w)
+
+
+def foundation_saturation(h_i: float, rho_i: float, rho_w: float,
+                          g: float = G_GRAVITY) -> tuple[float, float]:
+    """Saturation magnitudes of the Eq. 22 foundation force per unit area [N/m^2]:
+    (down = rho_i g h_i: ice lifted out, weight only; up = (rho_w - rho_i) g h_i: fully
+    submerged, no ventilation).  Table 1: (8996, 1059.5) (physics.md §5.1)."""
+    _check_densities(h_i, rho_i, rho_w)
+    _positive(g=g)
+    return rho_i * g * h_i, (rho_w - rho_i) * g * h_i
+
+
+def foundation_pressure(w, h_i: float, rho_i: float, rho_w: float, a_v: float = 0.0,
+                        g: float = G_GRAVITY):
+    """Net vertical foundation force per unit area f_w(w) [N/m^2], positive up (Eqs. 22-23,
+    physics.md §5.1-5.2 clamp form); w = upward displacement from hydrostatic equilibrium.
+
+    f_w = -clamp(rho_w g w, -(rho_w - rho_i) g h_i, rho_i g h_i) + a_v rho_w g delta, where
+    delta = max(0, -w - freeboard) is the depth of the submerged top surface.  a_v = 0:
+    back-filled (no extra head); a_v = 1: fully ventilated (f_w = -rho_w g w, no saturation).
+    """
+    if not 0.0 <= a_v <= 1.0:
+        raise IcecspmError(f"a_v must be in [0, 1], got {a_v}")
+    down, up = foundation_saturation(h_i, rho_i, rho_w, g)
+    w = np.asarray(w, dtype=float)
+    f = -np.clip(rho_w * g * w, -up, down)
+    delta = np.maximum(0.0, -w - ice_freeboard(h_i, rho_i, rho_w))
+    return f + a_v * rho_w * g * delta
+
+
+# --------------------------------------------------------------------------- Lindqvist (§8.2)
+@dataclass(frozen=True)
+class LindqvistResistance:
+    """Lindqvist (1989) level-ice resistance [N]: crushing R_c, bending R_b, submersion R_s
+    (each at zero speed) and the speed-corrected total."""
+
+    R_c: float
+    R_b: float
+    R_s: float
+    total: float
+
+
+def lindqvist_resistance(
+    *,
+    L: float,
+    B: float,
+    T: float,
+    phi_deg: float,
+    alpha_deg: float,
+    h: float,
+    sigma_b: float,
+    E: float,
+    nu: float,
+    mu: float,
+    v: float,
+    rho_w: float = 1025.0,
+    rho_i: float = 917.0,
+    g: float = G_GRAVITY,
+) -> LindqvistResistance:
+    """Lindqvist's level-ice resistance (physics.md §8.2, brackets as printed there).
+
+    L, B, T ship length, beam, draught [m]; phi_deg stem angle, alpha_deg waterline entrance
+    angle [deg]; h ice thickness [m]; sigma_b flexural strength [Pa]; E, nu ice elasticity;
+    mu hull-ice friction; v speed [m/s].  psi = arctan(tan phi / sin alpha).
+    Sanity example (physics.md §8.2): 157 / 87 / 231 kN, total 831 kN.
+    """
+    _positive(L=L, B=B, T=T, h=h, sigma_b=sigma_b, g=g)
+    _check_material(E, nu)
+    _check_densities(h, rho_i, rho_w)
+    if not (0.0 < phi_deg < 90.0 and 0.0 < alpha_deg < 90.0):
+        raise IcecspmError(f"phi and alpha must be in (0, 90) deg, got {phi_deg}, {alpha_deg}")
+    if mu < 0.0 or v < 0.0:
+        raise IcecspmError(f"mu and v must be >= 0, got mu = {mu}, v = {v}")
+    phi, al = math.radians(phi_deg), math.radians(alpha_deg)
+    psi = math.atan(math.tan(phi) / math.sin(al))
+    cphi, sphi, cpsi = math.cos(phi), math.sin(phi), math.cos(psi)
+    den = 1.0 - mu * sphi / cpsi
+    if den <= 0.0:
+        raise IcecspmError(f"mu = {mu} too large for the crushing term (1 - mu sin phi/cos psi "
+                           "<= 0)")
+    R_c = 0.5 * sigma_b * h * h * (math.tan(phi) + mu * cphi / cpsi) / den
+    R_b = (27.0 / 64.0 * sigma_b * B * h**1.5
+           / math.sqrt(E / (12.0 * (1.0 - nu * nu) * g * rho_w))
+           * (math.tan(psi) + mu * cphi / (math.sin(al) * cpsi)) * (1.0 + 1.0 / cpsi))
+    R_s = (rho_w - rho_i) * g * h * B * (
+        T * (B + T) / (B + 2.0 * T)
+        + mu * (0.7 * L - T / math.tan(phi) - B / (4.0 * math.tan(al))
+                + T * cphi * cpsi * math.sqrt(1.0 / sphi**2 + 1.0 / math.tan(al) ** 2)))
+    total = ((R_c + R_b) * (1.0 + 1.4 * v / math.sqrt(g * h))
+             + R_s * (1.0 + 9.4 * v / math.sqrt(g * L)))
+    return LindqvistResistance(R_c=R_c, R_b=R_b, R_s=R_s, total=total)
+
+
+def submersion_resistance_slope(h: float, B: float, T: float, rho_i: float,
+                                rho_w: float = 1025.0, g: float = G_GRAVITY) -> float:
+    """First (frictionless) submersion term of Lindqvist, Delta rho g h B T (B+T)/(B+2T) [N]:
+    the only one meaningful for a slope model without parallel body (physics.md §8.2 table:
+    48.9 N for h = 0.1 m, rho_i = 880, B = 1, T = 0.45)."""
+    _positive(B=B, T=T, g=g)
+    _check_densities(h, rho_i, rho_w)
+    return (rho_w - rho_i) * g * h * B * T * (B + T) / (B + 2.0 * T)

@@ -1,0 +1,188 @@
+# SPDX-License-Identifier: GPL-2.0-only
+"""Ice-engineering analytic references (paper Eqs. 1-7, 21-23, Hetenyi, Lindqvist) against
+the hand-checked numbers of shared/spec/physics.md §5, §6, §7, §8."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+from scipy.integrate import trapezoid
+
+from icecspm import analytic as a
+from icecspm.errors import IcecspmError
+
+# Table 1 per metre width (physics.md §6.2)
+E, NU, H, RHO_I, RHO_W = 4.0e9, 0.3, 1.0, 917.0, 1025.0
+
+
+@pytest.fixture
+def table1():
+    k = a.foundation_modulus(RHO_W)
+    return {"k": k, "EI": a.flexural_rigidity(E, H), "EI_plate": a.flexural_rigidity(E, H, nu=NU)}
+
+
+# ---------------------------------------------------------------- Eqs. 1-2 (§6.3)
+@pytest.mark.parametrize("mu,ratio", [(0.0, 0.466), (0.05, 0.529), (0.1, 0.594), (0.15, 0.663)])
+def test_slope_force_ratio_physics_table(mu, ratio):
+    assert a.slope_force_ratio(25.0, mu) == pytest.approx(ratio, abs=5e-4)
+
+
+def test_slope_force_ratio_exact_and_horizontal_force():
+    assert a.slope_force_ratio(25.0, 0.0) == pytest.approx(math.tan(math.radians(25.0)), rel=1e-14)
+    # physics.md §6.3: with F_v = 103.3 kN/m, F_h = 48-68 kN/m over mu = 0..0.15
+    assert a.slope_horizontal_force(103.3e3, 25.0, 0.0) == pytest.approx(48.2e3, abs=0.1e3)
+    assert a.slope_horizontal_force(103.3e3, 25.0, 0.15) == pytest.approx(68.5e3, abs=0.1e3)
+    with pytest.raises(IcecspmError, match="self-locking"):
+        a.slope_force_ratio(60.0, 0.6)  # cot 60 = 0.577
+    with pytest.raises(IcecspmError, match="slope angle"):
+        a.slope_force_ratio(90.0)
+
+
+# ---------------------------------------------------------------- beam (§6.1-6.2)
+def test_table1_rigidity_and_modulus(table1):
+    assert table1["k"] == pytest.approx(10055.25, rel=1e-12)  # physics.md §5.1: 10 055 N/m^3
+    assert table1["EI"] == pytest.approx(3.3333e8, rel=1e-4)
+    assert table1["EI_plate"] == pytest.approx(3.6630e8, rel=1e-4)
+
+
+def test_characteristic_and_breaking_length(table1):
+    k = table1["k"]
+    assert a.characteristic_length(table1["EI"], k) == pytest.approx(13.493, abs=1e-3)
+    assert a.characteristic_length(table1["EI_plate"], k) == pytest.approx(13.815, abs=1e-3)
+    assert 1 / a.hetenyi_lambda(table1["EI"], k) == pytest.approx(19.083, abs=1e-3)
+    assert 1 / a.hetenyi_lambda(table1["EI_plate"], k) == pytest.approx(19.538, abs=1e-3)
+    assert a.breaking_length(table1["EI"], k) == pytest.approx(14.99, abs=0.005)
+    assert a.breaking_length(table1["EI_plate"], k) == pytest.approx(15.345, abs=0.001)  # 15.35
+    # (sqrt 2 pi / 4) l, constant 1.110721
+    lb = a.characteristic_length(table1["EI"], k)
+    assert a.breaking_length(table1["EI"], k) / lb == pytest.approx(1.110721, abs=1e-6)
+
+
+@pytest.mark.parametrize("sigma,fv_E,fv_plate", [
+    (0.5e6, 13.55, 13.23), (1.0e6, 27.09, 26.46), (2.4e6, 65.02, 63.50), (2.5e6, 67.73, 66.15)])
+def test_breaking_force_physics_table(table1, sigma, fv_E, fv_plate):
+    k = table1["k"]
+    l_e = a.characteristic_length(table1["EI"], k)
+    l_p = a.characteristic_length(table1["EI_plate"], k)
+    assert a.breaking_force(sigma, H, l_e) / 1e3 == pytest.approx(fv_E, abs=0.006)
+    assert a.breaking_force(sigma, H, l_p) / 1e3 == pytest.approx(fv_plate, abs=0.006)
+
+
+def test_paper_reading_l_3p54(table1):
+    """physics.md §6.3: l = 3.538 m and sigma_f = 1 MPa give 3.93 m and 103.3 kN/m."""
+    l = 3.93 / 1.110721
+    assert l == pytest.approx(3.538, abs=1e-3)
+    assert a.breaking_force(1.0e6, 1.0, l) / 1e3 == pytest.approx(103.3, abs=0.05)
+    # and 103 N with l = 13.49 m would need sigma_f = 3.80 kPa
+    l_e = a.characteristic_length(table1["EI"], table1["k"])
+    assert 103.0 / a.breaking_force(1.0, 1.0, l_e) == pytest.approx(3.80e3, rel=2e-3)
+
+
+def test_hetenyi_moment_maximum(table1):
+    """physics.md §6.1: numerical scan gives max |M| at x = 14.987 m, |M|/P = 6.15216."""
+    EI, k = table1["EI"], table1["k"]
+    x = np.linspace(0.0, 60.0, 600001)
+    m = np.abs(a.hetenyi_moment(x, 1.0, EI, k))
+    i = int(np.argmax(m))
+    assert x[i] == pytest.approx(14.987, abs=1e-3)
+    assert m[i] == pytest.approx(6.15216, abs=1e-5)
+    assert x[i] == pytest.approx(a.breaking_length(EI, k), abs=1e-3)
+    lam = a.hetenyi_lambda(EI, k)
+    assert m[i] == pytest.approx(0.3224 / lam, rel=1e-4)  # M_max = 0.3224 P / lambda
+
+
+def test_hetenyi_deflection_equation(table1):
+    """End deflection 2 P lambda / k; the ODE EI w'''' + k w = 0 holds; w(x*) = e^(-pi/4)cos."""
+    EI, k = table1["EI"], table1["k"]
+    lam = a.hetenyi_lambda(EI, k)
+    P = 1.0e4
+    assert float(a.hetenyi_deflection(0.0, P, EI, k)) == pytest.approx(2 * P * lam / k)
+    x = np.linspace(1.0, 30.0, 30)
+    e = 1e-1
+    w = lambda y: a.hetenyi_deflection(y, P, EI, k)  # noqa: E731
+    d4 = (w(x - 2 * e) - 4 * w(x - e) + 6 * w(x) - 4 * w(x + e) + w(x + 2 * e)) / e**4
+    assert np.allclose(EI * d4 + k * w(x), 0.0, atol=1e-4 * k * abs(w(0.0)))
+    # M = -EI w'' by finite differences
+    d2 = (w(x + e) - 2 * w(x) + w(x - e)) / e**2
+    assert np.allclose(-EI * d2, a.hetenyi_moment(x, P, EI, k), rtol=1e-3, atol=1e-6 * P / lam)
+
+
+def test_hetenyi_central_load(table1):
+    EI, k = table1["EI"], table1["k"]
+    lam = a.hetenyi_lambda(EI, k)
+    P = 2.0e4
+    assert float(a.hetenyi_central_deflection(0.0, P, EI, k)) == pytest.approx(P * lam / (2 * k))
+    # vertical equilibrium: the foundation carries the load, integral of k w = P
+    x = np.linspace(-600.0, 600.0, 1200001)
+    kw = k * a.hetenyi_central_deflection(x, P, EI, k)
+    assert trapezoid(kw, x) == pytest.approx(P, rel=1e-6)
+
+
+# ---------------------------------------------------------------- Eq. 21 (§7.3)
+def test_flexural_strength_physics_table():
+    b = h = 0.07
+    assert a.flexural_strength(1.0, 0.6, b, h) == pytest.approx(2624, abs=0.5)
+    assert a.flexural_failure_load(2.5e6, 0.6, b, h) == pytest.approx(952.8, abs=0.05)
+    assert a.flexural_failure_load(2.4e6, 0.6, b, h) == pytest.approx(914.7, abs=0.05)
+    assert a.flexural_failure_load(2.5e6, 0.5, b, h) == pytest.approx(1143.3, abs=0.05)
+    assert a.flexural_strength(952.8, 0.6, b, h) == pytest.approx(2.5e6, rel=1e-4)
+    with pytest.raises(IcecspmError, match="L0"):
+        a.flexural_strength(1.0, 0.0, b, h)
+
+
+# ---------------------------------------------------------------- Eqs. 22-23 (§5.1-5.2)
+def test_draft_freeboard_saturation():
+    assert a.ice_draft(H, RHO_I, RHO_W) == pytest.approx(0.8946, abs=1e-4)
+    assert a.ice_freeboard(H, RHO_I, RHO_W) == pytest.approx(0.1054, abs=1e-4)
+    down, up = a.foundation_saturation(H, RHO_I, RHO_W)
+    assert down == pytest.approx(8996, abs=0.5)
+    assert up == pytest.approx(1059.5, abs=0.05)
+    with pytest.raises(IcecspmError, match="floating"):
+        a.ice_draft(1.0, 1030.0, 1025.0)
+
+
+def test_foundation_pressure_clamp_and_ventilation():
+    k = RHO_W * a.G_GRAVITY
+    fb, d0 = a.ice_freeboard(H, RHO_I, RHO_W), a.ice_draft(H, RHO_I, RHO_W)
+    down, up = a.foundation_saturation(H, RHO_I, RHO_W)
+    w = np.array([2.0, d0 + 1e-9, 0.3, 0.0, -0.05, -fb, -0.5, -2.0])
+    f0 = a.foundation_pressure(w, H, RHO_I, RHO_W, a_v=0.0)
+    assert f0[0] == pytest.approx(-down) and f0[1] == pytest.approx(-down, rel=1e-6)
+    assert f0[2] == pytest.approx(-k * 0.3) and f0[3] == 0.0
+    assert f0[4] == pytest.approx(k * 0.05)
+    assert f0[5] == pytest.approx(up, rel=1e-12)  # continuous at the saturation point
+    assert f0[6] == pytest.approx(up) and f0[7] == pytest.approx(up)
+    # fully ventilated: the full head acts, f = -rho_w g w everywhere below the lift-off
+    f1 = a.foundation_pressure(w[2:], H, RHO_I, RHO_W, a_v=1.0)
+    assert np.allclose(f1, -k * w[2:], rtol=1e-12)
+    # Eq. 23: f_max = (rho_w - rho_i) g h + a_v rho_w g delta with delta = 1 m at w = -(fb + 1)
+    f_half = a.foundation_pressure(-(fb + 1.0), H, RHO_I, RHO_W, a_v=0.5)
+    assert float(f_half) == pytest.approx(up + 0.5 * k * 1.0)
+    with pytest.raises(IcecspmError, match="a_v"):
+        a.foundation_pressure(0.0, H, RHO_I, RHO_W, a_v=1.5)
+
+
+# ---------------------------------------------------------------- Lindqvist (§8.2)
+def test_lindqvist_sanity_example():
+    r = a.lindqvist_resistance(L=100.0, B=20.0, T=6.0, phi_deg=25.0, alpha_deg=30.0, h=1.0,
+                               sigma_b=0.5e6, E=2.0e9, nu=0.3, mu=0.1, v=2.0)
+    assert r.R_c / 1e3 == pytest.approx(157, abs=0.5)
+    assert r.R_b / 1e3 == pytest.approx(87, abs=0.5)
+    assert r.R_s / 1e3 == pytest.approx(231, abs=0.5)
+    assert r.total / 1e3 == pytest.approx(831, abs=0.5)
+    # the "0.003 sigma_b B h^1.5" of simplified versions: 27/64/sqrt(E/(12(1-nu^2) g rho_w))
+    c = 27 / 64 / math.sqrt(2.0e9 / (12 * (1 - 0.09) * a.G_GRAVITY * 1025.0))
+    assert c == pytest.approx(0.0031, abs=5e-5)
+    # at v = 0 the total is the plain sum
+    r0 = a.lindqvist_resistance(L=100.0, B=20.0, T=6.0, phi_deg=25.0, alpha_deg=30.0, h=1.0,
+                                sigma_b=0.5e6, E=2.0e9, nu=0.3, mu=0.1, v=0.0)
+    assert r0.total == pytest.approx(r0.R_c + r0.R_b + r0.R_s)
+
+
+@pytest.mark.parametrize("rho_i,h,R", [(880.0, 0.1, 48.9), (900.0, 0.05, 21.1),
+                                       (917.0, 0.03, 10.9), (917.0, 0.1, 36.4)])
+def test_submersion_slope_table(rho_i, h, R):
+    # table values rounded to 0.1 N (48.85 -> 48.9)
+    assert a.submersion_resistance_slope(h, 1.0, 0.45, rho_i) == pytest.approx(R, abs=0.051)
