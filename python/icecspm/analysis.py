@@ -9,8 +9,8 @@ import numpy as np
 
 from .errors import IcecspmError
 
-__all__ = ["read_history", "zero_crossings", "period_from_crossings", "count_fragments",
-           "interp_at"]
+__all__ = ["read_history", "read_history_columns", "zero_crossings", "period_from_crossings",
+           "count_fragments", "interp_at"]
 
 
 def read_history(path) -> np.ndarray:
@@ -22,6 +22,29 @@ def read_history(path) -> np.ndarray:
     if data.size == 0:
         raise IcecspmError(f"{path}: no data rows")
     return data
+
+
+def read_history_columns(path) -> dict[str, np.ndarray]:
+    """A ``fix ave/time ... file`` output as {column name: values}, names from its header.
+
+    The header's last comment line names the columns (``# TimeStep v_t c_f[1] ...``); the
+    first column is returned as ``"TimeStep"``.  Only the scalar/vector mode (one row per
+    output step) is supported, not ``mode vector`` blocks.
+    """
+    path = Path(path)
+    data = read_history(path)
+    names = None
+    with open(path) as fh:
+        for line in fh:
+            if not line.startswith("#"):
+                break
+            names = line[1:].split()
+    if not names or len(names) != data.shape[1]:
+        raise IcecspmError(f"{path}: header names {names} do not match {data.shape[1]} columns "
+                           "(is it a fix ave/time file in scalar mode?)")
+    if len(set(names)) != len(names):
+        raise IcecspmError(f"{path}: duplicate column names in the header: {names}")
+    return {nm: data[:, k] for k, nm in enumerate(names)}
 
 
 def zero_crossings(t, y) -> np.ndarray:

@@ -1,0 +1,249 @@
+# SPDX-License-Identifier: GPL-2.0-only
+"""Reductions on synthetic data with known answers: probe forces (dumps and LAMMPS' own
+compute reduce), history statistics, ice pieces, flexural strength."""
+
+from __future__ import annotations
+
+import json
+import math
+import subprocess
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from icecspm import analysis, reduce
+from icecspm.dumps import Frame, read_frames
+from icecspm.errors import IcecspmError
+from icecspm.reduce import PAPER_SEGMENTS, PAPER_SENSORS, Segment, SensorPatch
+
+SHARED_REF = Path("/work/shared/data/paper_reference.json")
+
+
+def _frame(pos, force, types=None, step=0):
+    n = len(pos)
+    cols = {"id": np.arange(1, n + 1), "type": np.ones(n, int) if types is None else types,
+            "x": pos[:, 0], "y": pos[:, 1], "z": pos[:, 2],
+            "fx": force[:, 0], "fy": force[:, 1], "fz": force[:, 2]}
+    return Frame(step=step, box_lo=np.full(3, -5.0), box_hi=np.full(3, 5.0), columns=cols)
+
+
+# ---------------------------------------------------------------- probes
+def test_paper_probes_match_reference_data():
+    assert [s.name for s in PAPER_SEGMENTS] == ["Segment1", "Segment2"]
+    assert PAPER_SEGMENTS[0].y == (-0.5, 0.5) and PAPER_SEGMENTS[0].z == (0.25, 0.45)
+    assert PAPER_SEGMENTS[1].z == (0.0, 0.25) and PAPER_SEGMENTS[1].x is None
+    assert (PAPER_SENSORS[0].y, PAPER_SENSORS[0].z) == (0.2, 0.3)
+    assert (PAPER_SENSORS[1].y, PAPER_SENSORS[1].z) == (0.0, 0.2)
+    if not SHARED_REF.is_file():
+        pytest.skip("shared paper_reference.json not available")
+    ref = json.loads(SHARED_REF.read_text())["immersion_puntigliano_1995"]
+    for s in PAPER_SEGMENTS:
+        r = ref["segments"][s.name]
+        assert s.y == tuple(r["y"]) and s.z == tuple(r["z"])
+    for p, key in zip(PAPER_SENSORS, ("Pt1", "Pt2")):
+        assert (p.y, p.z) == (ref["sensors"][key]["y"], ref["sensors"][key]["z"])
+
+
+def test_segment_and_sensor_sums_known_answer():
+    # four structure atoms in Segment1, three in Segment2, one outside both, one ice atom
+    pos = np.array([[0, 0.0, 0.30], [0, 0.2, 0.30], [0, -0.4, 0.44], [0, 0.1, 0.26],
+                    [0, 0.0, 0.10], [0, 0.0, 0.20], [0, 0.3, 0.01],
+                    [0, 0.0, 0.60],
+                    [0, 0.0, 0.30]], float)
+    f = np.array([[-1, 0, 2], [-2, 0, 1], [-3, 1, 0], [-4, -1, 0],
+                  [-10, 0, 0], [-20, 0, 5], [-30, 0, 0],
+                  [-100, 0, 0],
+                  [-1000, 0, 0]], float)
+    types = np.array([2, 2, 2, 2, 2, 2, 2, 2, 1])
+    fr = _frame(pos, f, types)
+    seg = reduce.probe_forces(fr, PAPER_SEGMENTS, types=(2,))
+    assert np.allclose(seg["Segment1"], [-10, 0, 3])
+    assert np.allclose(seg["Segment2"], [-60, 0, 5])
+    assert reduce.resistance(seg["Segment1"]) == pytest.approx(10.0)
+    ratio = reduce.resistance(seg["Segment1"]) / reduce.resistance(seg["Segment2"])
+    assert ratio == pytest.approx(1 / 6)
+    # without the type selection the ice atom at z = 0.3 counts too
+    assert reduce.probe_forces(fr, PAPER_SEGMENTS)["Segment1"][0] == pytest.approx(-1010)
+    sens = reduce.probe_forces(fr, [SensorPatch("Pt1", 0.05, y=0.2, z=0.3),
+                                    SensorPatch("Pt2", 0.11, y=0.0, z=0.2)], types=(2,))
+    assert np.allclose(sens["Pt1"], [-2, 0, 1])  # only the atom at (0.2, 0.3)
+    # z = 0.1, 0.2 and 0.3 on y = 0 (distances 0.1, 0, 0.1 <= 0.11); (0.1, 0.26) is 0.117 away
+    assert np.allclose(sens["Pt2"], [-31, 0, 7])
+    # the structure frame shifted: offset moves the probes with the hull
+    shifted = _frame(pos + [0, 0, 1.0], f, types)
+    assert np.allclose(reduce.probe_forces(shifted, PAPER_SEGMENTS, types=(2,),
+                                           offset=(0, 0, 1.0))["Segment2"], [-60, 0, 5])
+
+
+def test_resistance_direction_and_errors():
+    F = np.array([[-3.0, 4.0, 0.0], [1.0, 0.0, 0.0]])
+    assert np.allclose(reduce.resistance(F), [3.0, -1.0])
+    assert reduce.resistance(F[0], direction=(0, -2, 0)) == pytest.approx(4.0)
+    with pytest.raises(IcecspmError, match="direction"):
+        reduce.resistance(F, direction=(0, 0, 0))
+    with pytest.raises(IcecspmError, match="lo < hi"):
+        Segment("bad", z=(0.3, 0.1))
+    with pytest.raises(IcecspmError, match="letters"):
+        Segment("seg 1", z=(0, 1))
+    with pytest.raises(IcecspmError, match="at least one axis"):
+        Segment("empty")
+    with pytest.raises(IcecspmError, match="radius"):
+        SensorPatch("p", 0.0, y=0.0)
+    with pytest.raises(IcecspmError, match="unique"):
+        reduce.probe_masks(np.zeros((1, 3)), [Segment("a", z=(0, 1)), Segment("a", y=(0, 1))])
+
+
+def test_region_commands():
+    assert PAPER_SEGMENTS[0].region_command("r") == \
+        "region r block INF INF -0.5 0.5 0.25 0.45 units box"
+    assert PAPER_SEGMENTS[1].region_command("r", offset=(0, 1.0, 2.0)) == \
+        "region r block INF INF 0.5 1.5 2.0 2.25 units box"
+    assert SensorPatch("p", 0.05, y=0.2, z=0.3).region_command("r") == \
+        "region r cylinder x 0.2 0.3 0.05 INF INF units box"
+    assert SensorPatch("p", 0.05, x=1.0, z=0.3).region_command("r") == \
+        "region r cylinder y 1.0 0.3 0.05 INF INF units box"
+    assert SensorPatch("p", 0.1, x=1.0, y=2.0, z=3.0).region_command("r") == \
+        "region r sphere 1.0 2.0 3.0 0.1 units box"
+    assert SensorPatch("p", 0.5, y=2.0).region_command("r") == \
+        "region r block INF INF 1.5 2.5 INF INF units box"
+
+
+def test_probe_force_history_follows_ids():
+    pos = np.array([[0, 0, 0.3], [0, 0, 0.1]], float)
+    f = np.array([[-1.0, 0, 0], [-2.0, 0, 0]])
+    f0 = _frame(pos, f, step=0)
+    # next frame: the hull moved up by 0.2 (atom 2 now at z = 0.3), and forces doubled; the
+    # membership stays with the atoms, as a LAMMPS group's does
+    f1 = _frame(pos + [0, 0, 0.2], 2 * f, step=10)
+    t, h = reduce.probe_force_history([f0, f1], PAPER_SEGMENTS, dt=0.5)
+    assert np.allclose(t, [0.0, 5.0])
+    assert np.allclose(h["Segment1"][:, 0], [-1, -2]) and np.allclose(h["Segment2"][:, 0], [-2, -4])
+
+
+@pytest.mark.lammps
+def test_probe_commands_in_lammps_match_dump_reduction(tmp_path, lmp_exe):
+    """LAMMPS' compute reduce over the rendered region groups gives the dump-based sums."""
+    probes = list(PAPER_SEGMENTS) + [SensorPatch("Pt1", 0.15, y=0.2, z=0.3),
+                                     SensorPatch("Ball", 0.25, x=0.3, y=0.0, z=0.2)]
+    deck = ["units si", "dimension 3", "boundary f f f", "atom_style atomic",
+            "region box block -1 1 -1 1 -0.2 0.7", "create_box 2 box",
+            "lattice sc 0.1", "create_atoms 1 box", "mass * 1.0",
+            "region ice block 0.5 INF INF INF INF INF units box",
+            "set region ice type 2",
+            "group structure type 1",
+            "pair_style zero 0.2", "pair_coeff * *",
+            "variable fxv atom -1.0-10*y-100*z", "variable fyv atom x*z",
+            "variable fzv atom 2.0+y",
+            "fix af all addforce v_fxv v_fyv v_fzv"]
+    deck += reduce.probe_commands(probes, group="structure", every=1, file="forces.dat")
+    deck += ["dump d all custom 1 dump.f id type x y z fx fy fz",
+             "dump_modify d sort id format float %.17g", "timestep 0.25", "run 2"]
+    (tmp_path / "in.lmp").write_text("\n".join(deck) + "\n")
+    r = subprocess.run([str(lmp_exe), "-in", "in.lmp", "-log", "log.lammps"], cwd=tmp_path,
+                       capture_output=True, text=True, timeout=120)
+    assert r.returncode == 0, r.stdout[-2000:]
+    t, hist = reduce.read_probe_history(tmp_path / "forces.dat", probes)
+    assert np.allclose(t, [0.0, 0.25, 0.5])
+    frames = read_frames(tmp_path / "dump.f")
+    ref = reduce.probe_forces(frames[-1], probes, types=(1,))
+    for p in probes:
+        assert np.any(ref[p.name] != 0.0), p.name
+        assert np.allclose(hist[p.name][-1], ref[p.name], rtol=1e-12, atol=1e-9), p.name
+
+
+def test_read_probe_history_errors(tmp_path):
+    p = tmp_path / "f.dat"
+    p.write_text("# Time-averaged data for fix probes\n# TimeStep v_probe_t c_f_A[1] c_f_A[2] "
+                 "c_f_A[3]\n0 0 1 2 3\n10 0.1 4 5 6\n")
+    t, h = reduce.read_probe_history(p, ["A"])
+    assert np.allclose(t, [0, 0.1]) and np.allclose(h["A"], [[1, 2, 3], [4, 5, 6]])
+    with pytest.raises(IcecspmError, match="no columns for probe 'B'"):
+        reduce.read_probe_history(p, ["B"])
+    cols = analysis.read_history_columns(p)
+    assert list(cols) == ["TimeStep", "v_probe_t", "c_f_A[1]", "c_f_A[2]", "c_f_A[3]"]
+    p.write_text("# TimeStep a b\n0 1\n")
+    with pytest.raises(IcecspmError, match="do not match"):
+        analysis.read_history_columns(p)
+
+
+# ---------------------------------------------------------------- history statistics
+def test_force_statistics_sine_with_offset():
+    T = 0.37
+    t = np.linspace(0.0, 10.0, 4001)
+    rng = np.random.default_rng(3)
+    y = 40.0 + 5.0 * np.sin(2 * np.pi * t / T) + 0.2 * rng.normal(size=t.size)
+    y[t < 2.0] = 0.0  # start-up transient excluded by the window
+    s = reduce.force_statistics(t, y, window=(2.0, None))
+    assert s.t0 >= 2.0 and s.t1 == 10.0
+    assert s.mean == pytest.approx(40.0, abs=0.1)
+    assert s.peak == pytest.approx(45.0, abs=1.0) and s.peak > 45.0 - 1.0
+    assert s.minimum == pytest.approx(35.0, abs=1.0)
+    assert s.std == pytest.approx(5.0 / math.sqrt(2), rel=0.02)
+    assert s.period == pytest.approx(T, rel=0.01)
+    zc = reduce.force_statistics(t, 40 + 5 * np.sin(2 * np.pi * t / T), window=(2.0, 9.0),
+                                 period="zero-crossings")
+    assert zc.period == pytest.approx(T, rel=1e-4)
+    full = reduce.force_statistics(t, y)  # the transient pulls the mean down
+    assert full.mean < 35.0
+
+
+def test_period_non_uniform_sampling_and_no_oscillation():
+    rng = np.random.default_rng(5)
+    t = np.sort(rng.uniform(0, 8, 3000))
+    y = np.cos(2 * np.pi * t / 1.3)
+    assert reduce.period_autocorrelation(t, y) == pytest.approx(1.3, rel=0.01)
+    ramp = np.linspace(0, 1, 500)
+    assert reduce.period_autocorrelation(ramp, 3 * ramp + 1) is None
+    assert reduce.period_zero_crossings(ramp, 3 * ramp + 1) is None
+    s = reduce.force_statistics(ramp, 3 * ramp, period="none")
+    assert s.period is None and s.peak == pytest.approx(3.0) and s.t_peak == pytest.approx(1.0)
+    with pytest.raises(IcecspmError, match="period method"):
+        reduce.force_statistics(ramp, ramp, period="fft")
+    with pytest.raises(IcecspmError, match=">= 2 samples"):
+        reduce.force_statistics(ramp, ramp, window=(0.999, 1.0))
+
+
+# ---------------------------------------------------------------- pieces
+def test_pieces_from_fragments():
+    dx = 0.1
+    x = np.concatenate([np.arange(0, 40) * dx,       # sheet 40 atoms, label 1
+                        4.5 + np.arange(10) * dx,     # piece 10 atoms, label 41
+                        6.0 + np.arange(5) * dx,      # piece 5 atoms, label 60
+                        [8.0],                        # single-atom fragment: ignored
+                        [4.2, 4.3]])                  # crushed (label 0)
+    lab = np.array([1] * 40 + [41] * 10 + [60] * 5 + [77] + [0, 0])
+    pos = np.column_stack([x, np.zeros_like(x), np.zeros_like(x)])
+    s = reduce.pieces_from_fragments(lab, pos, min_atoms=2, extent=dx)
+    assert s.count == 3 and s.crushed_atoms == 2 and s.ignored_fragments == 1
+    assert [p.label for p in s.pieces] == [1, 41, 60]
+    assert s.lengths == pytest.approx((4.0, 1.0, 0.5))
+    b = reduce.pieces_from_fragments(lab, pos, extent=dx, exclude_largest=True)
+    assert b.count == 2 and b.excluded_largest.label == 1
+    assert b.mean_length == pytest.approx(0.75)
+    assert b.to_dict()["lengths"] == pytest.approx([1.0, 0.5])
+    none = reduce.pieces_from_fragments(np.zeros(3), np.zeros((3, 3)))
+    assert none.count == 0 and none.mean_length is None and none.crushed_atoms == 3
+    with pytest.raises(IcecspmError, match="integers"):
+        reduce.pieces_from_fragments(np.array([1.5, 1.0]), np.zeros((2, 3)))
+    with pytest.raises(IcecspmError, match="fragment ids for"):
+        reduce.pieces_from_fragments(np.ones(2), np.zeros((3, 3)))
+
+
+# ---------------------------------------------------------------- flexural strength
+def test_flexural_strength_from_load_curve():
+    """A linear rise at 48 EI/L0^3 to the 2.5 MPa failure load, then a drop (physics.md §7.3)."""
+    k_beam = 3.028e6  # N/m, L0 = 0.6 m
+    P_f = 952.8
+    d = np.linspace(0.0, 0.5e-3, 5001)
+    P = -np.where(k_beam * d < P_f, k_beam * d, 0.05 * P_f)  # indenter force points down
+    r = reduce.flexural_strength_from_load_curve(P, span=0.6, width=0.07, thickness=0.07,
+                                                 displacement=d)
+    assert r.strength == pytest.approx(2.5e6, rel=2e-3)
+    assert r.peak_load == pytest.approx(P_f, rel=2e-3)
+    assert r.stiffness == pytest.approx(k_beam, rel=1e-9)
+    assert r.displacement_at_peak == pytest.approx(P_f / k_beam, abs=1e-6)
+    no_d = reduce.flexural_strength_from_load_curve(P, span=0.6, width=0.07, thickness=0.07)
+    assert no_d.stiffness is None and no_d.strength == r.strength
+    with pytest.raises(IcecspmError, match=">= 2 finite"):
+        reduce.flexural_strength_from_load_curve([1.0], span=0.6, width=0.07, thickness=0.07)
