@@ -3,6 +3,7 @@
 #   make venv     create/refresh .venv: pinned deps + editable install (rebuilds the C++ plugin)
 #   make plugin   fast C++ rebuild straight into .venv (after one `make venv`)
 #   make demo     venv, then run the quick oscillating-plate case
+#   make inputs   re-render the committed example decks inputs/<case>/ and inputs/toml/*.toml
 #   make test     venv, then pytest
 #   make clean    remove .venv, build/ and caches
 #
@@ -24,7 +25,7 @@ BUILD_DIR   ?= build/py3-none-linux_$(shell uname -m)
 TEST_TIMEOUT ?= 3600
 PYTEST_ARGS ?=
 
-.PHONY: venv plugin demo test clean help
+.PHONY: venv plugin demo inputs test clean help
 
 help:
 	@sed -n 's/^#   //p' Makefile
@@ -60,6 +61,11 @@ plugin:
 
 demo: venv
 	$(BIN)/icecspm run oscillating-plate --resolution quick
+
+# The example inputs are rendered by the package; tests/test_examples.py fails when they are
+# stale (after a change of a case's defaults, deck or sources): run this and commit inputs/.
+inputs: venv
+	$(VPY) -m icecspm.examples inputs
 
 # faulthandler_timeout: a test stuck for 15 min dumps every thread's traceback; `timeout`
 # bounds the whole run (CI allows 90 min).

@@ -1,8 +1,9 @@
 # SPDX-License-Identifier: GPL-2.0-only
-"""Command line: ``icecspm validate ...`` and ``icecspm run CASE ...``.
+"""Command line: ``icecspm run|validate|report|bench``.
 
 Exit status: 0 success; 1 a validation row failed or a LAMMPS run failed; 2 bad usage or bad
-parameter (one-line message, no traceback); 130 interrupted (Ctrl-C).
+parameter (one-line message, no traceback), or a command not implemented yet; 130
+interrupted (Ctrl-C).
 """
 
 from __future__ import annotations
@@ -28,12 +29,29 @@ def _np(text: str) -> int:
     return n
 
 
+def _window(text: str):
+    """``T0:T1`` (either side may be empty) -> (t0 or None, t1 or None)."""
+    if ":" not in text:
+        raise argparse.ArgumentTypeError(f"--window expects T0:T1 (seconds, either may be "
+                                         f"empty), got {text!r}")
+    a, b = text.split(":", 1)
+    try:
+        t0 = float(a) if a.strip() else None
+        t1 = float(b) if b.strip() else None
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"--window expects numbers T0:T1, got {text!r}") from None
+    if t0 is not None and t1 is not None and t0 >= t1:
+        raise argparse.ArgumentTypeError(f"--window: T0 must be < T1, got {text!r}")
+    return (t0, t1)
+
+
 def build_parser() -> argparse.ArgumentParser:
     from .cases import CASES, RESOLUTIONS
 
     p = argparse.ArgumentParser(
         prog="icecspm",
-        description="CSPM solid-SPH ice plugin for LAMMPS: run cases and validation.",
+        description="CSPM solid-SPH ice plugin for LAMMPS: run cases, validate against "
+        "references, report on run directories.",
     )
     sub = p.add_subparsers(dest="command", required=True, metavar="COMMAND")
 
@@ -62,20 +80,60 @@ def build_parser() -> argparse.ArgumentParser:
         "run",
         help="render and run one case",
         description="Render a case into a run directory (case.json, in.lmp, data.lmp) and run "
-        "it with LAMMPS; the log and dumps stay in the directory.",
+        "it with LAMMPS; the log, dumps and force histories stay in the directory, and the "
+        "run's record (run.json, run.md, PNG plots; see 'icecspm report') is written next to "
+        "them.",
     )
-    r.add_argument("case", metavar="CASE", help="case name: " + ", ".join(CASES))
-    r.add_argument("--resolution", choices=RESOLUTIONS, default="quick",
-                   help="quick (default) or paper resolution defaults")
+    r.add_argument("case", metavar="CASE",
+                   help="case name (" + ", ".join(CASES) + ") or a TOML case file "
+                   "(case = \"NAME\" plus field overrides, e.g. inputs/toml/bar-wave.toml)")
+    r.add_argument("--resolution", choices=RESOLUTIONS, default=None,
+                   help="quick or paper resolution defaults (default: the TOML file's "
+                   "resolution, else quick)")
     r.add_argument("--out", metavar="DIR", type=Path, default=None,
-                   help="run directory (default: runs/CASE)")
+                   help="run directory (default: runs/CASE, or runs/STEM for a TOML file)")
     r.add_argument("--np", type=_np, default=1, metavar="N", help="MPI ranks (default 1)")
     r.add_argument("--set", dest="overrides", action="append", default=[], metavar="KEY=VALUE",
-                   help="override a case parameter (repeatable); unknown keys and values "
-                   "out of range are rejected. Parameters and sources: see case.json")
+                   help="override a case parameter (repeatable, applied after a TOML file's "
+                   "values); unknown keys and values out of range are rejected. Parameters "
+                   "and sources: see case.json or inputs/toml/CASE.toml")
     r.add_argument("--render-only", action="store_true",
-                   help="write the run directory but do not run LAMMPS")
+                   help="write the run directory (deck, data file, case.json) but do not run "
+                   "LAMMPS")
+    r.add_argument("--no-report", action="store_true",
+                   help="do not write the run record (run.json, run.md, plots) after the run")
     r.add_argument("--quiet", action="store_true", help="no progress lines on stderr")
+
+    rp = sub.add_parser(
+        "report",
+        help="(re)write the record of a run directory",
+        description="Re-read a run directory (case.json, log.lammps, fix ave/time histories, "
+        "dumps) and write run.json (the record; its 'rows' have the validation record's "
+        "keys), run.md (tables) and PNG plots into it; --vtk also exports every dump for "
+        "ParaView.",
+    )
+    rp.add_argument("run_dir", metavar="RUN_DIR", type=Path, help="the run directory")
+    rp.add_argument("--vtk", action="store_true",
+                    help="also write RUN_DIR/vtk/<dump>.pvd and one .vtp per frame (VTK XML "
+                    "PolyData; every dump column becomes point data; times = step x the "
+                    "case's dt)")
+    rp.add_argument("--vtk-format", choices=("binary", "ascii"), default="binary",
+                    help="data encoding of the .vtp files: binary (inline base64, default) or "
+                    "ascii (readable, larger)")
+    rp.add_argument("--window", type=_window, default=None, metavar="T0:T1",
+                    help="time window [s] of the history statistics and comparison rows, "
+                    "either end may be empty (default: the whole run), e.g. --window 0.5:")
+    rp.add_argument("--no-plots", action="store_true", help="write run.json and run.md only")
+
+    b = sub.add_parser(
+        "bench",
+        help="performance benchmarks (not implemented yet)",
+        description="Side-by-side performance runs against LAMMPS built-in styles. Not "
+        "implemented yet (issue 6): the command exits with status 2 and writes nothing.",
+    )
+    b.add_argument("--json", metavar="FILE", type=Path, default=None,
+                   help="where the record {'results': [...]} will be written (not written "
+                   "yet)")
     return p
 
 
@@ -109,27 +167,64 @@ def _cmd_validate(args) -> int:
 
 
 def _cmd_run(args) -> int:
+    from .casefile import is_case_file, load_case_file
     from .cases import make_case
     from .run import run_case
 
-    case = make_case(args.case, args.resolution, args.overrides)
-    out = args.out or Path("runs") / args.case
+    if is_case_file(args.case):
+        case = load_case_file(args.case, args.resolution, args.overrides)
+        out = args.out or Path("runs") / Path(args.case).stem
+    else:
+        case = make_case(args.case, args.resolution or "quick", args.overrides)
+        out = args.out or Path("runs") / args.case
     if args.render_only:
         deck = case.render_deck(out)
         print(f"rendered {deck}")
         return 0
     res = run_case(case, out, nprocs=args.np, progress=None if args.quiet else sys.stderr)
-    print(f"{args.case}: {res.last_step} steps in {res.wall_seconds:.1f} s; run directory {out}")
+    print(f"{case.NAME}: {res.last_step} steps in {res.wall_seconds:.1f} s; run directory {out}")
+    if not args.no_report:
+        from .runreport import report_run
+
+        rec = report_run(out)
+        _print_rows(rec)
     return 0
+
+
+def _print_rows(rec) -> None:
+    from . import report
+
+    if rec.rows:
+        print(report.text_table(rec.rows), end="")
+    print(f"record: {rec.run_dir / 'run.json'}, {rec.run_dir / 'run.md'}")
+
+
+def _cmd_report(args) -> int:
+    from .runreport import report_run
+
+    rec = report_run(args.run_dir, window=args.window,
+                     vtk_format=args.vtk_format if args.vtk else None, plots=not args.no_plots)
+    if rec.log.get("error"):
+        print(f"note: the run failed: {rec.log['error']}")
+    for p in rec.vtk:
+        print(f"ParaView: {rec.run_dir / p}")
+    _print_rows(rec)
+    return 0
+
+
+def _cmd_bench(args) -> int:
+    print("icecspm: bench: not implemented yet (issue 6); nothing run, nothing written",
+          file=sys.stderr)
+    return 2
 
 
 def main(argv=None) -> int:
     parser = build_parser()
     args = parser.parse_args(argv)
     try:
-        if args.command == "validate":
-            return _cmd_validate(args)
-        return _cmd_run(args)
+        commands = {"validate": _cmd_validate, "run": _cmd_run, "report": _cmd_report,
+                    "bench": _cmd_bench}
+        return commands[args.command](args)
     except IcecspmError as exc:
         msg = str(exc).splitlines()[0] if str(exc) else type(exc).__name__
         print(f"icecspm: error: {msg}", file=sys.stderr)
