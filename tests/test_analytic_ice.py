@@ -186,3 +186,15 @@ def test_lindqvist_sanity_example():
 def test_submersion_slope_table(rho_i, h, R):
     # table values rounded to 0.1 N (48.85 -> 48.9)
     assert a.submersion_resistance_slope(h, 1.0, 0.45, rho_i) == pytest.approx(R, abs=0.051)
+
+
+def test_level_ice_breaking_table1():
+    beam = a.level_ice_breaking(E, NU, H, RHO_W, 1.0e6)
+    plate = a.level_ice_breaking(E, NU, H, RHO_W, 1.0e6, plate=True)
+    assert (beam.modulus, plate.modulus) == ("E", "E/(1-nu^2)")
+    assert beam.breaking_length == pytest.approx(14.99, abs=0.005)
+    assert plate.breaking_length == pytest.approx(15.345, abs=0.001)
+    assert beam.breaking_force == pytest.approx(27.09e3, abs=6)
+    assert plate.breaking_force == pytest.approx(26.46e3, abs=6)
+    assert beam.l == pytest.approx(13.493, abs=1e-3) and beam.inv_lambda == pytest.approx(19.083,
+                                                                                         abs=1e-3)

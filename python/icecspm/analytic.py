@@ -55,6 +55,8 @@ __all__ = [
     "hetenyi_deflection",
     "hetenyi_moment",
     "hetenyi_central_deflection",
+    "BreakingReference",
+    "level_ice_breaking",
     "flexural_strength",
     "flexural_failure_load",
     "ice_draft",
@@ -359,6 +361,37 @@ def hetenyi_central_deflection(x, P: float, EI: float, k: float):
     lam = hetenyi_lambda(EI, k)
     ax = np.abs(np.asarray(x, dtype=float)) * lam
     return P * lam / (2.0 * k) * np.exp(-ax) * (np.cos(ax) + np.sin(ax))
+
+
+@dataclass(frozen=True)
+class BreakingReference:
+    """Static breaking of a floating sheet by an edge load (physics.md §6.1-6.2), per width b:
+    rigidity EI, foundation modulus k, l = (EI/k)^(1/4), 1/lambda, breaking length x*
+    (Eq. 7) and breaking force F_v (Eq. 6) at flexural strength sigma_f."""
+
+    modulus: str
+    EI: float
+    k: float
+    l: float
+    inv_lambda: float
+    breaking_length: float
+    breaking_force: float
+    sigma_f: float
+
+
+def level_ice_breaking(E: float, nu: float, h: float, rho_w: float, sigma_f: float,
+                       b: float = 1.0, plate: bool = False,
+                       g: float = G_GRAVITY) -> BreakingReference:
+    """Eqs. 6-7 for a sheet of thickness h: beam (E) or plate (E/(1 - nu^2), ``plate``).
+
+    Table 1, sigma_f = 1 MPa: 14.99 m and 27.09 kN/m (beam), 15.35 m and 26.46 kN/m (plate)."""
+    EI = flexural_rigidity(E, h, b, nu=nu if plate else None)
+    k = foundation_modulus(rho_w, b, g)
+    l = characteristic_length(EI, k)
+    return BreakingReference(modulus="E/(1-nu^2)" if plate else "E", EI=EI, k=k, l=l,
+                             inv_lambda=1.0 / hetenyi_lambda(EI, k),
+                             breaking_length=breaking_length(EI, k),
+                             breaking_force=breaking_force(sigma_f, h, l, b), sigma_f=sigma_f)
 
 
 # --------------------------------------------------------------------------- 3PB (§7.3)

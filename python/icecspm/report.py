@@ -22,7 +22,7 @@ from pathlib import Path
 from .errors import IcecspmError
 
 __all__ = ["Row", "write_json", "read_json", "markdown_table", "text_table", "all_passed",
-           "save_figure"]
+           "save_figure", "record_table", "compare_records"]
 
 ROW_KEYS = ("case", "quantity", "value", "reference", "reference_source", "rel_error",
             "tolerance", "resolution", "pass")
@@ -145,6 +145,52 @@ def text_table(rows) -> str:
         if i == 0:
             out.append("  ".join("-" * n for n in w))
     return "\n".join(out) + "\n"
+
+
+def _layout(header: list[str], cells: list[list[str]], markdown: bool) -> str:
+    if markdown:
+        lines = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
+        lines += ["| " + " | ".join(c) + " |" for c in cells]
+        return "\n".join(lines) + "\n"
+    allc = [header] + cells
+    w = [max(len(c[k]) for c in allc) for k in range(len(header))]
+    out = []
+    for i, c in enumerate(allc):
+        out.append("  ".join(s.ljust(w[k]) for k, s in enumerate(c)).rstrip())
+        if i == 0:
+            out.append("  ".join("-" * n for n in w))
+    return "\n".join(out) + "\n"
+
+
+def record_table(rows: list[dict], markdown: bool = False) -> str:
+    """Table of the rows of a JSON record as read by :func:`read_json` (dicts, not Rows)."""
+    cells = [[r["case"], r["quantity"], _g(r["value"]), _g(r["reference"]),
+              _g(r["rel_error"], ".3g"), _g(r["tolerance"], ".3g"), r["resolution"],
+              "PASS" if r["pass"] else "FAIL"] for r in rows]
+    return _layout(HEADER, cells, markdown)
+
+
+def compare_records(rows_a: list[dict], rows_b: list[dict], markdown: bool = False) -> str:
+    """Side-by-side table of two records (e.g. before/after a change, quick/paper), matched
+    by (case, quantity); a row present in one record only shows '-' for the other."""
+    def key(r):
+        return (r["case"], r["quantity"])
+
+    def res(r):
+        return "-" if r is None else ("PASS" if r["pass"] else "FAIL")
+
+    a = {key(r): r for r in rows_a}
+    b = {key(r): r for r in rows_b}
+    cells = []
+    for k in list(a) + [k for k in b if k not in a]:
+        ra, rb = a.get(k), b.get(k)
+        va = None if ra is None else ra["value"]
+        vb = None if rb is None else rb["value"]
+        ref = (ra or rb)["reference"]
+        delta = None if va is None or vb is None else vb - va
+        cells.append([k[0], k[1], _g(ref), _g(va), res(ra), _g(vb), res(rb), _g(delta, ".3g")])
+    header = ["case", "quantity", "reference", "value A", "A", "value B", "B", "B - A"]
+    return _layout(header, cells, markdown)
 
 
 def save_figure(fig, path) -> Path:

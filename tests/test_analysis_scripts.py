@@ -1,0 +1,106 @@
+# SPDX-License-Identifier: GPL-2.0-only
+"""analysis/ scripts (thin callers of the package), the paper's printed numbers, and the
+record tables they print."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from icecspm import paper
+from icecspm.report import Row, compare_records, read_json, record_table, write_json
+
+ROOT = Path(__file__).resolve().parents[1]
+SHARED_REF = Path("/work/shared/data/paper_reference.json")
+
+
+def _script(name, *args):
+    return subprocess.run([sys.executable, str(ROOT / "analysis" / name), *args],
+                          capture_output=True, text=True, timeout=120)
+
+
+def test_paper_numbers_match_reference_data():
+    if not SHARED_REF.is_file():
+        pytest.skip("shared paper_reference.json not available")
+    ref = json.loads(SHARED_REF.read_text())
+    t1 = ref["table1_level_ice"]
+    t = paper.TABLE1
+    assert (t.E, t.nu, t.rho_ice, t.rho_water) == (t1["E_Pa"], t1["nu"], t1["rho_ice"],
+                                                   t1["rho_water"])
+    assert (t.slope_angle_deg, t.slope_speed, t.ice_thickness, t.a_v) == (
+        t1["slope_angle_deg"], t1["slope_speed_m_s"], t1["ice_thickness_m"], t1["a_v"])
+    li = ref["level_ice_results"]
+    assert paper.LEVEL_ICE.breaking_length_analytic == li["analytic_breaking_length_printed_m"]
+    assert paper.LEVEL_ICE.breaking_length_sph_water == li["sph_breaking_length_sph_water_m"]
+    im = ref["immersion_puntigliano_1995"]
+    for obj, key in ((paper.IMMERSION_TEST, "test"), (paper.IMMERSION_PAPER_EF,
+                                                       "paper_elastic_foundation"),
+                     (paper.IMMERSION_PAPER_SPH_WATER, "paper_sph_water")):
+        r = im[key]
+        assert (obj.mean_resistance, obj.pt1, obj.pt2, obj.segment_ratio) == (
+            r["mean_resistance_N"], r["Pt1_N"], r["Pt2_N"], r["segment_ratio"])
+    tp = ref["three_point_bending"]
+    assert paper.THREE_POINT_BENDING.E == tp["E_Pa"]
+    assert paper.THREE_POINT_BENDING.strength_experiment == tp["experiment_flexural_strength_MPa"] * 1e6
+    assert dict(paper.THREE_POINT_BENDING.strength_sph) == {
+        k: v * 1e6 for k, v in tp["sph_flexural_strength_MPa"].items()}
+
+
+def test_breaking_length_script():
+    r = _script("breaking_length.py")
+    assert r.returncode == 0, r.stderr
+    out = r.stdout
+    for s in ("14.987", "15.345", "27.09", "26.46", "3.930", "103 N", "3.538", "103.31",
+              "0.466", "0.663", "physics.md §6.3"):
+        assert s in out, s
+    r2 = _script("breaking_length.py", "--sigma-f", "2.4e6", "--mu", "0.1")
+    assert "65.02" in r2.stdout and "63.50" in r2.stdout and "0.594" in r2.stdout
+
+
+def test_immersion_reference_script():
+    r = _script("immersion_reference.py")
+    assert r.returncode == 0, r.stderr
+    for s in ("36.4", "42.1", "14.7", "43.80", "11.505", "2.16", "plausibility"):
+        assert s in r.stdout, s
+
+
+@pytest.fixture
+def records(tmp_path):
+    a = [Row("bar-wave", "speed", 2100.0, 2089.0, "c_bar", 0.02, "quick"),
+         Row("rings", "fragments", 2, 2, "qual", 2, "quick", kind="max")]
+    b = [Row("bar-wave", "speed", 2095.0, 2089.0, "c_bar", 0.02, "paper"),
+         Row("rings", "fragments", 5, 2, "qual", 2, "paper", kind="max"),
+         Row("plate", "period", 0.254, 0.254, "omega", 0.03, "paper")]
+    return write_json(a, tmp_path / "a.json"), write_json(b, tmp_path / "b.json")
+
+
+def test_record_tables(records):
+    a, b = (read_json(p) for p in records)
+    t = record_table(a)
+    assert t.splitlines()[0].split() == ["case", "quantity", "value", "reference", "rel_error",
+                                         "tolerance", "resolution", "result"]
+    assert "2100" in t and "PASS" in t
+    md = record_table(b, markdown=True)
+    assert md.startswith("| case |") and "FAIL" in md
+    c = compare_records(a, b)
+    lines = {ln.split()[0] + ln.split()[1]: ln for ln in c.splitlines()[2:]}
+    assert "-5" in lines["bar-wavespeed"]          # B - A
+    assert "FAIL" in lines["ringsfragments"]
+    assert lines["plateperiod"].split()[3] == "-"  # only in B
+
+
+def test_compare_validation_script(records):
+    a, b = records
+    r = _script("compare_validation.py", str(a))
+    assert r.returncode == 0 and "2/2 rows passed" in r.stdout
+    r = _script("compare_validation.py", str(a), str(b), "--markdown")
+    assert r.returncode == 1 and "| case | quantity | reference |" in r.stdout
+    assert "2/3 rows passed" in r.stdout
+    bad = a.parent / "bad.json"
+    bad.write_text('{"rows": [{"case": "x"}]}')
+    r = _script("compare_validation.py", str(bad))
+    assert r.returncode == 2 and "missing keys" in r.stderr and "Traceback" not in r.stderr
