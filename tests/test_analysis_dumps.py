@@ -75,3 +75,24 @@ def test_mdanalysis_reader_adds_box_corner_back(dump):
     assert np.allclose(fr[0].positions, rows[:, 2:5], atol=1e-8)
     assert np.allclose(fr[1]["f_solid[1]"], rows[:, 8])
     assert np.allclose(fr[0].velocities, rows[:, 5:8], atol=1e-6)
+
+
+def test_truncated_dump_is_a_clear_error(dump, tmp_path):
+    """A dump cut inside its second frame (a stopped run): TruncatedDumpError, not the
+    RuntimeError a bare next() raises inside a generator; allow_truncated keeps frame 1."""
+    from icecspm.dumps import TruncatedDumpError
+
+    p, rows, lo = dump
+    text = p.read_text()
+    cut = tmp_path / "cut.lammpstrj"
+    second = text.index("ITEM: TIMESTEP", 10)
+    for end in (second + 60, len(text) - 5):  # inside the header / inside the last atom line
+        cut.write_text(text[:end])
+        with pytest.raises(TruncatedDumpError, match="truncated"):
+            read_frames(cut)
+        fr = read_frames(cut, allow_truncated=True)
+        assert [f.step for f in fr] == [0]
+        assert np.array_equal(fr[0].positions, rows[:, 2:5])
+    cut.write_text(text[:100])  # not even one complete frame
+    with pytest.raises(TruncatedDumpError):
+        read_frames(cut, allow_truncated=True)

@@ -16,7 +16,7 @@ from icecspm.cases import BarWave, Rings
 from icecspm.cli import build_parser, main
 from icecspm.errors import IcecspmError
 from icecspm.report import ROW_KEYS, read_json
-from icecspm.runreport import build_record, summarize_log
+from icecspm.runreport import build_record, report_run, summarize_log
 from icecspm.vtk import read_pvd, read_vtp
 
 COMMANDS = ("run", "validate", "report", "bench")
@@ -202,3 +202,16 @@ def test_run_failure_exit_1_and_report_vtk(plugin, tmp_path, capsys):
         run_deck(bad / "in.lmp", progress=None)
     assert main(["report", str(bad), "--no-plots"]) == 0
     assert "the run failed: ERROR: fix cspm/solid" in capsys.readouterr().out
+
+
+def test_report_of_a_stopped_run_uses_complete_frames(tmp_path):
+    frame = ("ITEM: TIMESTEP\n{s}\nITEM: NUMBER OF ATOMS\n2\nITEM: BOX BOUNDS ff ff pp\n"
+             "0 1\n0 1\n-0.5 0.5\nITEM: ATOMS id type x y z c_damage\n1 1 0.1 0.2 0 0.0\n"
+             "2 1 0.3 0.4 0 0.5\n")
+    text = frame.format(s=0) + frame.format(s=10)
+    (tmp_path / "dump.ice").write_text(text[: len(text) - 20])  # cut inside frame 2
+    rec = report_run(tmp_path, vtk_format="binary")
+    assert rec.dumps["dump.ice"]["frames"] == 1
+    assert any("truncated" in n and "1 complete frames" in n for n in rec.notes)
+    assert [t for t, _ in read_pvd(tmp_path / rec.vtk[0])] == [0.0]
+    assert "dump_ice_last.png" in rec.figures  # c_damage snapshot

@@ -20,7 +20,11 @@ import numpy as np
 
 from .errors import IcecspmError
 
-__all__ = ["Frame", "read_frames", "read_frames_mdanalysis", "last_frame"]
+__all__ = ["Frame", "TruncatedDumpError", "read_frames", "read_frames_mdanalysis", "last_frame"]
+
+
+class TruncatedDumpError(IcecspmError):
+    """The dump ends inside a frame (a run that was stopped, or is still writing)."""
 
 
 @dataclass
@@ -50,8 +54,18 @@ class Frame:
         return len(self["id"])
 
 
+def _next(lines, path: Path) -> str:
+    try:
+        return next(lines)
+    except StopIteration:
+        # a bare next() would become a RuntimeError inside the generator (PEP 479)
+        raise TruncatedDumpError(f"{path}: the file ends inside a frame (truncated dump: a run "
+                                 "that was stopped, or one still writing)") from None
+
+
 def _scan(path: Path):
-    """Yield (step, lo, hi, column names, list of atom lines) per frame."""
+    """Yield (step, lo, hi, column names, list of atom lines) per frame; a file that ends
+    inside a frame raises TruncatedDumpError after yielding the complete frames."""
     with open(path) as fh:
         lines = iter(fh)
         for line in lines:
@@ -59,33 +73,51 @@ def _scan(path: Path):
                 if line.strip():
                     raise IcecspmError(f"{path}: unexpected line {line.strip()!r}")
                 continue
-            step = int(next(lines).split()[0])
-            if not next(lines).startswith("ITEM: NUMBER OF ATOMS"):
+            step = int(_next(lines, path).split()[0])
+            if not _next(lines, path).startswith("ITEM: NUMBER OF ATOMS"):
                 raise IcecspmError(f"{path}: malformed frame at step {step}")
-            n = int(next(lines))
-            head = next(lines)
+            n = int(_next(lines, path))
+            head = _next(lines, path)
             if not head.startswith("ITEM: BOX BOUNDS"):
                 raise IcecspmError(f"{path}: no BOX BOUNDS at step {step}")
-            bounds = [next(lines).split() for _ in range(3)]
+            bounds = [_next(lines, path).split() for _ in range(3)]
             lo = np.array([float(b[0]) for b in bounds])
             hi = np.array([float(b[1]) for b in bounds])
             if "xy" in head:  # triclinic: bounds are the bounding box; fine for our uses
                 pass
-            cols = next(lines).split()
+            cols = _next(lines, path).split()
             if cols[:2] != ["ITEM:", "ATOMS"]:
                 raise IcecspmError(f"{path}: no ATOMS header at step {step}")
-            rows = [next(lines) for _ in range(n)]
+            rows = [_next(lines, path) for _ in range(n)]
+            if rows and not rows[-1].endswith("\n"):
+                raise TruncatedDumpError(f"{path}: the last line of step {step} is cut off "
+                                         "(truncated dump)")
             yield step, lo, hi, cols[2:], rows
 
 
-def read_frames(path) -> list[Frame]:
-    """All frames of a text dump as float64 columns sorted by id (numpy parser)."""
+def read_frames(path, allow_truncated: bool = False) -> list[Frame]:
+    """All frames of a text dump as float64 columns sorted by id (numpy parser).
+
+    A dump that ends inside a frame raises :class:`TruncatedDumpError`, or, with
+    ``allow_truncated``, returns the complete frames before it (if there is at least one)."""
     path = Path(path)
     if not path.is_file():
         raise IcecspmError(f"dump file not found: {path}")
     frames = []
-    for step, lo, hi, names, rows in _scan(path):
-        data = np.loadtxt(rows, ndmin=2) if rows else np.zeros((0, len(names)))
+    scan = _scan(path)
+    while True:
+        try:
+            step, lo, hi, names, rows = next(scan)
+        except StopIteration:
+            break
+        except TruncatedDumpError:
+            if allow_truncated and frames:
+                break
+            raise
+        try:
+            data = np.loadtxt(rows, ndmin=2) if rows else np.zeros((0, len(names)))
+        except ValueError as exc:
+            raise IcecspmError(f"{path}: step {step}: unreadable atom line ({exc})") from None
         if data.shape[1] != len(names):
             raise IcecspmError(f"{path}: step {step}: {data.shape[1]} values per line, "
                                f"{len(names)} columns")

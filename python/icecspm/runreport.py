@@ -32,7 +32,7 @@ import numpy as np
 
 from . import analysis, reduce, vtk
 from .casefile import case_from_json
-from .dumps import read_frames
+from .dumps import TruncatedDumpError, read_frames
 from .errors import IcecspmError
 from .report import Row, markdown_table, new_figure, save_figure
 from .run import ThermoParser
@@ -276,7 +276,11 @@ def build_record(run_dir, window=None, plots: bool = True, period: str = "autoco
             rec.figures.append(png.name)
     for path in vtk.find_dumps(run_dir):
         try:
-            frames = read_frames(path)
+            try:
+                frames = read_frames(path)
+            except TruncatedDumpError as exc:
+                frames = read_frames(path, allow_truncated=True)
+                rec.notes.append(f"{exc}; the {len(frames)} complete frames are used")
         except IcecspmError as exc:
             rec.dumps[path.name] = {"error": str(exc)}
             continue
@@ -368,7 +372,12 @@ def report_run(run_dir, *, window=None, vtk_format: str | None = None, plots: bo
         if dt is None and rec.case:
             dt = rec.case.get("derived", {}).get("dt")
         for d in vtk.find_dumps(rec.run_dir):
-            pvd = vtk.dump_to_vtk(d, rec.run_dir / "vtk", fmt=vtk_format, dt=dt)
+            try:
+                pvd = vtk.dump_to_vtk(d, rec.run_dir / "vtk", fmt=vtk_format, dt=dt,
+                                      allow_truncated=True)
+            except IcecspmError as exc:
+                rec.notes.append(f"--vtk: {d.name} not exported: {exc}")
+                continue
             rec.vtk.append(str(pvd.relative_to(rec.run_dir)))
         if not rec.vtk:
             rec.notes.append("--vtk: no dump files in the run directory")

@@ -109,11 +109,13 @@ def _series_name(dump: Path) -> str:
     return re.sub(r"[^A-Za-z0-9_-]+", "_", dump.name).strip("_") or "dump"
 
 
-def dump_to_vtk(dump, out_dir, fmt: str = "binary", dt: float | None = None) -> Path:
+def dump_to_vtk(dump, out_dir, fmt: str = "binary", dt: float | None = None,
+                allow_truncated: bool = False) -> Path:
     """Convert every frame of ``dump`` into ``out_dir/<name>/<name>_<step>.vtp`` and write the
-    series index ``out_dir/<name>.pvd`` (times: step x ``dt``, or the step); return the .pvd."""
+    series index ``out_dir/<name>.pvd`` (times: step x ``dt``, or the step); return the .pvd.
+    ``allow_truncated``: export the complete frames of a dump that ends inside a frame."""
     dump = Path(dump)
-    frames = read_frames(dump)
+    frames = read_frames(dump, allow_truncated=allow_truncated)
     out_dir = Path(out_dir)
     name = _series_name(dump)
     width = max(6, len(str(max(f.step for f in frames))))
