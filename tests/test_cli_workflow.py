@@ -215,3 +215,23 @@ def test_report_of_a_stopped_run_uses_complete_frames(tmp_path):
     assert any("truncated" in n and "1 complete frames" in n for n in rec.notes)
     assert [t for t, _ in read_pvd(tmp_path / rec.vtk[0])] == [0.0]
     assert "dump_ice_last.png" in rec.figures  # c_damage snapshot
+
+
+def test_cli_run_lammps_failure_exit_1(tmp_path, monkeypatch, capsys):
+    """The CLI's failure path without LAMMPS: an 'lmp' that prints an ERROR line and exits 1
+    gives exit status 1 and that line on stderr, no traceback; no record is written."""
+    from icecspm import env
+
+    fake = tmp_path / "lmp"
+    fake.write_text("#!/bin/sh\necho 'LAMMPS (fake)'\n"
+                    "echo 'ERROR: Lost atoms: original 400 current 399 (src/thermo.cpp:488)'\n"
+                    "echo 'Last command: run 1'\nexit 1\n")
+    fake.chmod(0o755)
+    monkeypatch.setattr(env, "lmp_executable", lambda: fake)
+    out = tmp_path / "run"
+    rc = main(["run", "patch-test", "--out", str(out), "--quiet"])
+    err = capsys.readouterr().err
+    assert rc == 1
+    assert "ERROR: Lost atoms" in err and "Traceback" not in err
+    assert len(err.strip().splitlines()) == 1
+    assert not (out / "run.json").exists() and (out / "in.lmp").is_file()

@@ -12,7 +12,7 @@ import argparse
 import sys
 from pathlib import Path
 
-from .errors import IcecspmError
+from .errors import IcecspmError, LammpsRunError
 
 __all__ = ["main", "build_parser"]
 
@@ -229,7 +229,7 @@ def main(argv=None) -> int:
         msg = str(exc).splitlines()[0] if str(exc) else type(exc).__name__
         print(f"icecspm: error: {msg}", file=sys.stderr)
         # parameter/usage problems are 2; a failed LAMMPS run is 1
-        return 1 if "LAMMPS failed" in msg or "LAMMPS run" in msg else 2
+        return 1 if isinstance(exc, LammpsRunError) else 2
     except KeyboardInterrupt:
         print("icecspm: interrupted", file=sys.stderr)
         return 130

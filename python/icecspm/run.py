@@ -20,7 +20,7 @@ from pathlib import Path
 from typing import Callable, TextIO
 
 from . import env
-from .errors import IcecspmError
+from .errors import IcecspmError, LammpsRunError
 
 __all__ = ["RunResult", "ThermoParser", "run_deck", "run_case", "format_progress"]
 
@@ -172,7 +172,7 @@ def run_deck(
                         last_report = now
                 if timeout is not None and time.monotonic() - t0 > timeout:
                     _terminate(proc)
-                    raise IcecspmError(f"LAMMPS run exceeded {timeout} s and was stopped "
+                    raise LammpsRunError(f"LAMMPS run exceeded {timeout} s and was stopped "
                                        f"({run_dir})")
             rc = proc.wait()
         except KeyboardInterrupt:
@@ -187,7 +187,7 @@ def run_deck(
     if rc != 0 or parser.error is not None:
         msg = parser.error or f"LAMMPS exited with status {rc} and no ERROR line"
         extra = f" [{parser.last_command}]" if parser.last_command else ""
-        raise IcecspmError(f"LAMMPS failed in {run_dir}: {msg}{extra}")
+        raise LammpsRunError(f"LAMMPS failed in {run_dir}: {msg}{extra}")
     if progress is not None:
         progress.write(f"done: {parser.step} steps in {wall:.1f} s ({run_dir})\n")
     return RunResult(run_dir=run_dir, deck=deck, log=run_dir / log_name, returncode=rc,
