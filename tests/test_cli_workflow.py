@@ -235,3 +235,23 @@ def test_cli_run_lammps_failure_exit_1(tmp_path, monkeypatch, capsys):
     assert "ERROR: Lost atoms" in err and "Traceback" not in err
     assert len(err.strip().splitlines()) == 1
     assert not (out / "run.json").exists() and (out / "in.lmp").is_file()
+
+
+def test_report_rows_from_case_json_without_lammps(tmp_path):
+    """A rendered bar-wave directory plus a synthetic history at the analytic period: the
+    row passes; a window with no samples leaves a note instead of failing the report."""
+    import numpy as np
+
+    out = tmp_path / "bw"
+    assert main(["run", "bar-wave", "--render-only", "--out", str(out)]) == 0
+    T = BarWave().reference_period()
+    t = np.linspace(0, 2.2 * T, 500)
+    rows = "".join(f"{i} {ti!r} {np.cos(2 * np.pi * ti / T)!r} 0 1 1\n" for i, ti in enumerate(t))
+    (out / "history.dat").write_text("# Time-averaged data for fix hist\n"
+                                     "# TimeStep v_t v_amp f_solid[1] f_solid[2] f_solid[3]\n"
+                                     + rows)
+    rec = build_record(out, plots=False)
+    assert len(rec.rows) == 1 and rec.rows[0].passed
+    assert rec.rows[0].value == pytest.approx(T, rel=1e-4)
+    empty = build_record(out, window=(10 * T, 20 * T), plots=False)
+    assert empty.rows == [] and any("not measured" in n for n in empty.notes)

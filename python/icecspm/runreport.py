@@ -228,7 +228,12 @@ def _rows(case, histories_cols: dict, window, record: RunRecord) -> list[Row]:
         ref = getattr(case, chk.reference)
         ref = ref() if callable(ref) else ref
         t = cols[_time_column(cols)]
-        st = reduce.force_statistics(t, cols[chk.column], window, period="zero-crossings")
+        try:
+            st = reduce.force_statistics(t, cols[chk.column], window, period="zero-crossings")
+        except IcecspmError as exc:
+            record.notes.append(f"{chk.file}:{chk.column}: {exc}; row '{chk.quantity}' not "
+                                "measured")
+            continue
         if st.period is None:
             record.notes.append(f"{chk.file}:{chk.column}: fewer than 3 zero crossings in the "
                                 "window, no period measured")
