@@ -246,7 +246,8 @@ def test_report_rows_from_case_json_without_lammps(tmp_path):
     assert main(["run", "bar-wave", "--render-only", "--out", str(out)]) == 0
     T = BarWave().reference_period()
     t = np.linspace(0, 2.2 * T, 500)
-    rows = "".join(f"{i} {ti!r} {np.cos(2 * np.pi * ti / T)!r} 0 1 1\n" for i, ti in enumerate(t))
+    rows = "".join(f"{i} {float(ti)!r} {float(np.cos(2 * np.pi * ti / T))!r} 0 1 1\n"
+                   for i, ti in enumerate(t))
     (out / "history.dat").write_text("# Time-averaged data for fix hist\n"
                                      "# TimeStep v_t v_amp f_solid[1] f_solid[2] f_solid[3]\n"
                                      + rows)
@@ -255,3 +256,7 @@ def test_report_rows_from_case_json_without_lammps(tmp_path):
     assert rec.rows[0].value == pytest.approx(T, rel=1e-4)
     empty = build_record(out, window=(10 * T, 20 * T), plots=False)
     assert empty.rows == [] and any("not measured" in n for n in empty.notes)
+    # a history that is not a table of numbers is reported, not a traceback
+    (out / "history.dat").write_text("# TimeStep v_t v_amp\n0 0 abc\n")
+    bad = build_record(out, plots=False)
+    assert "not a table of numbers" in bad.histories["history.dat"]["error"]

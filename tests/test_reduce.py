@@ -247,3 +247,16 @@ def test_flexural_strength_from_load_curve():
     assert no_d.stiffness is None and no_d.strength == r.strength
     with pytest.raises(IcecspmError, match=">= 2 finite"):
         reduce.flexural_strength_from_load_curve([1.0], span=0.6, width=0.07, thickness=0.07)
+
+
+def test_zero_crossing_period_unbiased_by_a_fractional_last_cycle():
+    """cos over 2.2 periods: the plain mean (0.069) shifts alternate crossings and biases the
+    least-squares period by ~1 %; the mean over whole periods, or the known centre, does not."""
+    T = 0.8
+    t = np.linspace(0, 2.2 * T, 2000)
+    y = 3.0 + np.cos(2 * np.pi * t / T)
+    naive = analysis.period_from_crossings(analysis.zero_crossings(t, y - y.mean()))
+    assert abs(naive / T - 1) > 5e-3  # the bias this guards against
+    assert reduce.period_zero_crossings(t, y) == pytest.approx(T, rel=1e-4)
+    assert reduce.period_zero_crossings(t, y, centre=3.0) == pytest.approx(T, rel=1e-5)
+    assert reduce.period_zero_crossings(t, y, centre=10.0) is None

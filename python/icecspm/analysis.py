@@ -18,7 +18,10 @@ def read_history(path) -> np.ndarray:
     path = Path(path)
     if not path.is_file():
         raise IcecspmError(f"history file not found: {path}")
-    data = np.loadtxt(path, comments="#", ndmin=2)
+    try:
+        data = np.loadtxt(path, comments="#", ndmin=2)
+    except ValueError as exc:
+        raise IcecspmError(f"{path}: not a table of numbers ({str(exc).splitlines()[0]})") from None
     if data.size == 0:
         raise IcecspmError(f"{path}: no data rows")
     return data

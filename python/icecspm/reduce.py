@@ -427,23 +427,52 @@ def period_autocorrelation(t, y, min_correlation: float = 0.2) -> float | None:
     return None
 
 
-def period_zero_crossings(t, y) -> float | None:
-    """Period from the zero crossings of the de-meaned signal (least-squares spacing, T/2
-    between crossings); None with fewer than 3 crossings (one full period)."""
+def _mean_over_periods(t, y, T: float) -> float:
+    """Time average of y over the largest whole number of periods T from the start (the mean
+    over a fractional period is biased by the unfinished cycle)."""
+    m = int((t[-1] - t[0]) // T)
+    if m < 1:
+        return float(np.mean(y))
+    end = t[0] + m * T
+    tt = np.concatenate([t[t < end], [end]])
+    yy = np.concatenate([y[t < end], [np.interp(end, t, y)]])
+    return float(np.sum(0.5 * (yy[1:] + yy[:-1]) * np.diff(tt)) / (end - t[0]))
+
+
+def period_zero_crossings(t, y, centre: float | None = None) -> float | None:
+    """Period from the crossings of y through ``centre`` (least-squares spacing, T/2 between
+    crossings); None with fewer than 3 crossings (one full period).
+
+    ``centre`` None: the signal's mean over a whole number of periods, found by fixed-point
+    iteration from the plain mean (each pass divides the error by ~8).  Give the known
+    equilibrium (e.g. 0 for a modal amplitude) when there is one."""
     t, y = _window(t, y, None)
-    cr = analysis.zero_crossings(t, y - np.mean(y))
-    if len(cr) < 3:
-        return None
-    return analysis.period_from_crossings(cr)
+    if centre is not None:
+        cr = analysis.zero_crossings(t, y - float(centre))
+        return analysis.period_from_crossings(cr) if len(cr) >= 3 else None
+    c = float(np.mean(y))
+    T = None
+    for _ in range(30):
+        cr = analysis.zero_crossings(t, y - c)
+        if len(cr) < 3:
+            return T
+        T_new = analysis.period_from_crossings(cr)
+        if T is not None and abs(T_new - T) <= 1e-10 * abs(T):
+            return T_new
+        T = T_new
+        c = _mean_over_periods(t, y, T)
+    return T
 
 
 _PERIOD_METHODS = ("autocorrelation", "zero-crossings", "none")
 
 
 def force_statistics(t, y, window: tuple[float | None, float | None] | None = None,
-                     period: str = "autocorrelation") -> HistoryStats:
+                     period: str = "autocorrelation", centre: float | None = None
+                     ) -> HistoryStats:
     """Mean, std, peak, minimum and period of ``y(t)`` over ``window`` = (t0, t1) (either end
-    None: the record's end).  ``period``: autocorrelation (default), zero-crossings or none."""
+    None: the record's end).  ``period``: autocorrelation (default), zero-crossings (through
+    ``centre``, see :func:`period_zero_crossings`) or none."""
     if period not in _PERIOD_METHODS:
         raise IcecspmError(f"period method {period!r} not accepted; accepted: "
                            + ", ".join(_PERIOD_METHODS))
@@ -453,7 +482,7 @@ def force_statistics(t, y, window: tuple[float | None, float | None] | None = No
     if period == "autocorrelation":
         T = period_autocorrelation(t, y)
     elif period == "zero-crossings":
-        T = period_zero_crossings(t, y)
+        T = period_zero_crossings(t, y, centre)
     return HistoryStats(t0=float(t[0]), t1=float(t[-1]), n=len(t), mean=float(np.mean(y)),
                         std=float(np.std(y)), peak=float(y[k]), t_peak=float(t[k]),
                         minimum=float(np.min(y)), period=T, period_method=period)

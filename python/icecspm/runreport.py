@@ -46,7 +46,8 @@ MARKDOWN_NAME = "run.md"
 
 @dataclass(frozen=True)
 class Check:
-    """A row of a run's record: the period of history column ``column`` of ``file`` against
+    """A row of a run's record: the period of history column ``column`` of ``file`` (zero
+    crossings through ``centre``, the signal's known equilibrium; None: its mean) against
     the case attribute/method ``reference`` (called if callable), relative ``tolerance``."""
 
     file: str
@@ -55,6 +56,7 @@ class Check:
     reference: str
     reference_source: str
     tolerance: float
+    centre: float | None = 0.0
 
 
 #: case name -> rows that one run of the case defines (the validation adds its variants)
@@ -62,6 +64,7 @@ CHECKS: dict[str, tuple[Check, ...]] = {
     "bar-wave": (Check("history.dat", "v_amp", "period of the modal amplitude [s]",
                        "reference_period", "free-free bar T = 2L/c (physics.md §9.3) with "
                        "the case's E, nu, rho and geometry", 0.02),),
+    # the tip starts at y = 0 (the plate is centred on y = 0) and oscillates about it
     "oscillating-plate": (Check("history.dat", "v_tipy", "period of the tip displacement [s]",
                                 "reference_period", "omega^2 = E H^2 k^4/(12 rho (1-nu^2)), "
                                 "kL = 1.8751 (physics.md §9.1)", 0.03),),
@@ -229,7 +232,8 @@ def _rows(case, histories_cols: dict, window, record: RunRecord) -> list[Row]:
         ref = ref() if callable(ref) else ref
         t = cols[_time_column(cols)]
         try:
-            st = reduce.force_statistics(t, cols[chk.column], window, period="zero-crossings")
+            st = reduce.force_statistics(t, cols[chk.column], window, period="zero-crossings",
+                                         centre=chk.centre)
         except IcecspmError as exc:
             record.notes.append(f"{chk.file}:{chk.column}: {exc}; row '{chk.quantity}' not "
                                 "measured")
