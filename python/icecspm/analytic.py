@@ -528,3 +528,116 @@ def submersion_resistance_slope(h: float, B: float, T: float, rho_i: float,
     _positive(B=B, T=T, g=g)
     _check_densities(h, rho_i, rho_w)
     return (rho_w - rho_i) * g * h * B * T * (B + T) / (B + 2.0 * T)
+
+
+# =========================================================================== fracture (§4, §7)
+__all__ += [
+    "drucker_prager_fit",
+    "drucker_prager_yield",
+    "drucker_prager_strength",
+    "three_point_stiffness",
+    "timoshenko_three_point_stiffness",
+    "simply_supported_period",
+    "pmb_lattice_sums",
+    "pmb_micromodulus",
+    "pmb_stable_dt",
+]
+
+
+def drucker_prager_fit(sigma_t: float, sigma_c: float) -> tuple[float, float]:
+    """(alpha, k) of the Drucker-Prager surface F = sqrt(J2) + alpha I1 - k through uniaxial
+    tension at sigma_t and uniaxial compression at sigma_c (physics.md §4.2):
+    alpha = (sc - st)/(sqrt3 (sc + st)), k = 2 sc st/(sqrt3 (sc + st)).
+    (0.14434, 1.7321 MPa) for 2.4/4 MPa."""
+    _positive(sigma_t=sigma_t, sigma_c=sigma_c)
+    s3 = math.sqrt(3.0)
+    return (sigma_c - sigma_t) / (s3 * (sigma_c + sigma_t)), 2.0 * sigma_c * sigma_t / (
+        s3 * (sigma_c + sigma_t))
+
+
+def drucker_prager_yield(principal, alpha: float, k: float) -> float:
+    """F = sqrt(J2) + alpha I1 - k of a stress given by its 3 principal values (tension +)."""
+    s = np.asarray(principal, dtype=float)
+    if s.shape != (3,):
+        raise IcecspmError(f"principal stresses must be 3 values, got shape {s.shape}")
+    i1 = float(s.sum())
+    dev = s - i1 / 3.0
+    return math.sqrt(0.5 * float(dev @ dev)) + alpha * i1 - k
+
+
+def drucker_prager_strength(sigma_t: float, sigma_c: float, direction) -> float:
+    """Magnitude s > 0 at which the proportional stress s * direction (3 principal values)
+    reaches the fitted Drucker-Prager surface: s = k / (sqrt(J2(d)) + alpha I1(d)).
+
+    (1, 0, 0) gives sigma_t, (-1, 0, 0) sigma_c, and equibiaxial plane-stress tension
+    (1, 1, 0) gives k / (1/sqrt3 + 2 alpha) = 2.0 MPa for 2.4/4 MPa (physics.md §4.2).
+    """
+    alpha, k = drucker_prager_fit(sigma_t, sigma_c)
+    d = np.asarray(direction, dtype=float)
+    per_unit = drucker_prager_yield(d, alpha, 0.0)
+    if not per_unit > 0.0:
+        raise IcecspmError(f"stress direction {d.tolist()} never reaches the Drucker-Prager "
+                           "surface (sqrt(J2) + alpha I1 <= 0 along it)")
+    return k / per_unit
+
+
+def three_point_stiffness(E: float, b: float, h: float, L0: float) -> float:
+    """Euler-Bernoulli mid-span stiffness of a simply supported beam, P/delta = 48 E I / L0^3,
+    I = b h^3/12 (physics.md §7.3: 3.028 MN/m for the 70 x 70 mm ice beam on 0.60 m)."""
+    _positive(L0=L0)
+    return 48.0 * flexural_rigidity(E, h, b) / L0**3
+
+
+def timoshenko_three_point_stiffness(E: float, nu: float, b: float, h: float, L0: float,
+                                     kappa: float = 5.0 / 6.0) -> float:
+    """Mid-span stiffness with the Timoshenko shear deflection P L0 / (4 kappa G A) added to
+    the bending deflection P L0^3/(48 E I) (rectangle: kappa = 5/6; physics.md §7.3)."""
+    _check_material(E, nu)
+    _positive(kappa=kappa)
+    shear = L0 / (4.0 * kappa * shear_modulus(E, nu) * b * h)
+    return 1.0 / (1.0 / three_point_stiffness(E, b, h, L0) + shear)
+
+
+def simply_supported_period(E: float, rho: float, b: float, h: float, L0: float) -> float:
+    """Fundamental bending period of a simply supported Euler-Bernoulli beam of span L0,
+    T1 = 2 pi / ((pi/L0)^2 sqrt(E I / (rho A)))."""
+    _positive(E=E, rho=rho, b=b, h=h, L0=L0)
+    omega = (math.pi / L0) ** 2 * math.sqrt(flexural_rigidity(E, h, b) / (rho * b * h))
+    return 2.0 * math.pi / omega
+
+
+def pmb_lattice_sums(horizon_over_dx: float, dx: float, dim: int = 3) -> tuple[float, float, int]:
+    """Bond sums of LAMMPS ``pair_style peri/pmb`` on a simple cubic lattice of spacing dx:
+    (sum |xi| V beta, sum V beta / |xi|, number of bonds) over the family within the horizon
+    delta = horizon_over_dx dx, V = dx^3 and beta LAMMPS' partial-volume factor for bonds with
+    | |xi| - delta | <= dx/2 (src/PERI/pair_peri_pmb.cpp): beta = -|xi|/dx + 1/2 + delta/dx.
+    """
+    _positive(horizon_over_dx=horizon_over_dx, dx=dx)
+    if dim != 3:
+        raise IcecspmError(f"pmb_lattice_sums: only dim = 3 is implemented, got {dim}")
+    m = horizon_over_dx
+    n = int(math.ceil(m)) + 1
+    r = np.arange(-n, n + 1)
+    X, Y, Z = np.meshgrid(r, r, r, indexing="ij")
+    d = np.sqrt(X**2 + Y**2 + Z**2).ravel()
+    d = d[(d > 0.0) & (d <= m)]
+    beta = np.where(np.abs(d - m) <= 0.5, -d + 0.5 + m, 1.0)
+    V = dx**3
+    return float(np.sum(d * dx * V * beta)), float(np.sum(V * beta / (d * dx))), int(d.size)
+
+
+def pmb_micromodulus(E: float, horizon_over_dx: float, dx: float) -> float:
+    """PMB micromodulus c (LAMMPS pair_coeff value) giving bulk modulus k = E/(3(1-2 nu)) with
+    the PMB's fixed nu = 1/4 (k = 2E/3), calibrated on the discrete bond family:
+    W = c eps^2 sum|xi| V beta / 4 = (9/2) k eps^2 -> c = 18 k / sum|xi| V beta.  The continuum
+    value 18 k/(pi delta^4) (Silling & Askari 2005) is this with the integral for the sum;
+    on the m = 3 cubic lattice LAMMPS' family sums to 0.900 of that integral."""
+    k = bulk_modulus(E, 0.25)
+    return 18.0 * k / pmb_lattice_sums(horizon_over_dx, dx)[0]
+
+
+def pmb_stable_dt(E: float, rho: float, horizon_over_dx: float, dx: float) -> float:
+    """Silling & Askari (2005) stable time step of the PMB, sqrt(2 rho / sum V c/|xi|)."""
+    _positive(rho=rho)
+    c = pmb_micromodulus(E, horizon_over_dx, dx)
+    return math.sqrt(2.0 * rho / (c * pmb_lattice_sums(horizon_over_dx, dx)[1]))

@@ -63,20 +63,35 @@ class ParticleSet:
         return np.arange(1, self.n + 1)
 
 
-def write_data_file(path: Path, ps: ParticleSet, title: str) -> Path:
-    """Write ``ps`` as a LAMMPS data file for ``atom_style sph`` (esph = 0, cv = 1)."""
+def write_data_file(path: Path, ps: ParticleSet, title: str, atom_style: str = "sph") -> Path:
+    """Write ``ps`` as a LAMMPS data file.
+
+    ``atom_style = "sph"`` (default): Atoms ``id type rho esph cv x y z`` with esph = 0,
+    cv = 1, and per-type masses.  ``"peri"`` (LAMMPS PERI package, for comparisons): Atoms
+    ``id type volume density x y z`` with volume = mass of the type / rho and density = rho
+    (peri keeps the mass density as its per-atom mass), no Masses section.
+    """
+    if atom_style not in ("sph", "peri"):
+        raise IcecspmError(f"write_data_file: atom_style = {atom_style!r} not accepted; "
+                           "accepted: sph, peri")
     ntypes = max(ps.masses)
     lines = [f"LAMMPS data file: {title}", "", f"{ps.n} atoms", f"{ntypes} atom types", ""]
     for d, name in enumerate("xyz"):
         lines.append(f"{fmt(ps.box_lo[d])} {fmt(ps.box_hi[d])} {name}lo {name}hi")
-    lines += ["", "Masses", ""]
-    lines += [f"{t} {fmt(ps.masses.get(t, ps.masses[min(ps.masses)]))}" for t in range(1, ntypes + 1)]
-    lines += ["", "Atoms # sph", ""]
+    if atom_style == "sph":
+        lines += ["", "Masses", ""]
+        lines += [f"{t} {fmt(ps.masses.get(t, ps.masses[min(ps.masses)]))}"
+                  for t in range(1, ntypes + 1)]
+    lines += ["", f"Atoms # {atom_style}", ""]
     for i in range(ps.n):
         x = ps.x[i]
-        lines.append(
-            f"{i + 1} {int(ps.types[i])} {fmt(ps.rho[i])} 0 1 {fmt(x[0])} {fmt(x[1])} {fmt(x[2])}"
-        )
+        t = int(ps.types[i])
+        if atom_style == "sph":
+            lines.append(f"{i + 1} {t} {fmt(ps.rho[i])} 0 1 {fmt(x[0])} {fmt(x[1])} {fmt(x[2])}")
+        else:
+            vol = ps.masses[t] / ps.rho[i]
+            lines.append(f"{i + 1} {t} {fmt(vol)} {fmt(ps.rho[i])} {fmt(x[0])} {fmt(x[1])} "
+                         f"{fmt(x[2])}")
     lines += ["", "Velocities", ""]
     for i in range(ps.n):
         v = ps.v[i]

@@ -9,7 +9,10 @@ JSON record (shared/spec/architecture.md; other tools read it, keep the keys sta
 A row's ``pass`` is decided by its ``kind``:
 * ``"rel"``  (default): |value - reference| / |reference| <= tolerance;
 * ``"max"``: value <= tolerance (value is itself an error/drift, reference 0);
-* ``"min"``: value >= tolerance (e.g. energy retained, or an error that must be O(1)).
+* ``"min"``: value >= tolerance (e.g. energy retained, or an error that must be O(1));
+* ``"info"``: informational, not a target (a comparison shown beside the targets, e.g. another
+  model or a configuration the validation does not require): ``rel_error`` as for ``"rel"``,
+  ``tolerance`` null in the record, ``pass`` always true, shown as INFO in the tables.
 """
 
 from __future__ import annotations
@@ -47,12 +50,12 @@ class Row:
     kind: str = "rel"
 
     def __post_init__(self):
-        if self.kind not in ("rel", "max", "min"):
-            raise IcecspmError(f"Row.kind must be rel, max or min, got {self.kind!r}")
+        if self.kind not in ("rel", "max", "min", "info"):
+            raise IcecspmError(f"Row.kind must be rel, max, min or info, got {self.kind!r}")
 
     @property
     def rel_error(self) -> float | None:
-        if self.kind != "rel":
+        if self.kind not in ("rel", "info"):
             return None
         if self.reference is None or self.value is None:
             return None
@@ -65,6 +68,8 @@ class Row:
 
     @property
     def passed(self) -> bool:
+        if self.kind == "info":
+            return True
         v = _num(self.value)
         if v is None:
             return False
@@ -83,7 +88,7 @@ class Row:
             "reference": _num(self.reference),
             "reference_source": self.reference_source,
             "rel_error": _num(self.rel_error),
-            "tolerance": _num(self.tolerance),
+            "tolerance": None if self.kind == "info" else _num(self.tolerance),
             "resolution": self.resolution,
             "pass": bool(self.passed),
         }
@@ -118,9 +123,13 @@ def _g(x, fmt=".6g"):
 
 def _cells(r: Row) -> list[str]:
     d = r.to_dict()
-    tol = {"rel": "rel<=", "max": "<=", "min": ">="}[r.kind] + _g(d["tolerance"], ".3g")
+    if r.kind == "info":
+        tol, result = "-", "INFO"
+    else:
+        tol = {"rel": "rel<=", "max": "<=", "min": ">="}[r.kind] + _g(d["tolerance"], ".3g")
+        result = "PASS" if d["pass"] else "FAIL"
     return [d["case"], d["quantity"], _g(d["value"]), _g(d["reference"]),
-            _g(d["rel_error"], ".3g"), tol, d["resolution"], "PASS" if d["pass"] else "FAIL"]
+            _g(d["rel_error"], ".3g"), tol, d["resolution"], result]
 
 
 HEADER = ["case", "quantity", "value", "reference", "rel_error", "tolerance", "resolution",
@@ -166,7 +175,8 @@ def record_table(rows: list[dict], markdown: bool = False) -> str:
     """Table of the rows of a JSON record as read by :func:`read_json` (dicts, not Rows)."""
     cells = [[r["case"], r["quantity"], _g(r["value"]), _g(r["reference"]),
               _g(r["rel_error"], ".3g"), _g(r["tolerance"], ".3g"), r["resolution"],
-              "PASS" if r["pass"] else "FAIL"] for r in rows]
+              "INFO" if r["tolerance"] is None else ("PASS" if r["pass"] else "FAIL")]
+             for r in rows]
     return _layout(HEADER, cells, markdown)
 
 
