@@ -30,6 +30,7 @@ namespace icecspm {
 
 namespace {
 constexpr int kForwardState = 14;    // rho, s[6], A^{-1}[6], damage
+constexpr int kForwardQuadratic = 3 * kMaxQuadraticTerms;    // cspm2 gradient rows
 const char *const kStyle = "pair_style cspm/solid";
 constexpr int kArgSmoothingLength = 0;    // index of h among the pair_style arguments
 constexpr int kRestartInts = 11;
@@ -43,7 +44,7 @@ PairCSPMSolid::PairCSPMSolid(LAMMPS *lmp) : Pair(lmp)
   one_coeff = 0;
   manybody_flag = 1;
   no_virial_fdotr_compute = 1;
-  comm_forward = kForwardState;
+  comm_forward = kForwardState + kForwardQuadratic;
   comm_reverse = 0;
 }
 
@@ -54,6 +55,7 @@ PairCSPMSolid::~PairCSPMSolid()
     memory->destroy(cutsq);
   }
   memory->destroy(correction_inverse);
+  memory->destroy(quadratic_rows);
   memory->destroy(total_stress);
   memory->destroy(stress_correction);
   memory->destroy(artificial);
@@ -109,7 +111,7 @@ void PairCSPMSolid::settings(int narg, char **arg)
   xsph_eps = 0.5;
   stress_state = dimension == 3 ? StressState::THREE_D : StressState::PLANE_STRAIN;
   plane_keyword_given = false;
-  use_correction = true;
+  correction = Correction::CSPM2;    // second order: thin plates bend right (docs)
   eig_floor = 0.1;
   reinit_every = 0;
   reinit_method = DensityReinit::NONE;
@@ -177,9 +179,10 @@ void PairCSPMSolid::settings(int narg, char **arg)
     } else if (keyword == "correction") {
       need(iarg, 1, keyword);
       const std::string value = arg[iarg + 1];
-      if (value == "cspm") use_correction = true;
-      else if (value == "none") use_correction = false;
-      else error->all(FLERR, iarg + 1, "{}: correction must be cspm or none, got {}", kStyle, value);
+      if (value == "cspm") correction = Correction::CSPM;
+      else if (value == "cspm2") correction = Correction::CSPM2;
+      else if (value == "none") correction = Correction::NONE;
+      else error->all(FLERR, iarg + 1, "{}: correction must be cspm, cspm2 or none, got {}", kStyle, value);
       iarg += 2;
     } else if (keyword == "eigmin") {
       need(iarg, 1, keyword);
@@ -317,12 +320,17 @@ void PairCSPMSolid::init_style()
     if (solid_type[t] && !atom->rmass_flag && (!atom->mass_setflag || !atom->mass_setflag[t]))
       error->all(FLERR, "{}: mass of atom type {} is not set", kStyle, t);
   if (damage_on) {
-    // default: the uniaxial tensile failure strain sigma_t/E of the stiffest solid type, so a
-    // bond along the load direction fails when its ends reach the tensile strength
+    // default: twice the uniaxial tensile failure strain sigma_t/E of the stiffest breakable
+    // type. The Drucker-Prager onset governs failure; the stretch rule only has to cut the
+    // long bonds that bridge an opening crack (whose stretch grows far beyond sigma_t/E). At
+    // exactly sigma_t/E both rules fire together in uniaxial tension and round-off decides:
+    // measured, a bond broke at 97% of the nominal strength.
     double stiffest = 0.0;
     for (int t = 1; t <= atom->ntypes; t++)
-      if (solid_type[t]) stiffest = std::fmax(stiffest, materials[t].youngs_modulus);
-    critical_stretch = stretch_given > 0.0 ? stretch_given : drucker_prager.tensile_strength / stiffest;
+      if (solid_type[t] && !unbreakable_type[t]) stiffest = std::fmax(stiffest, materials[t].youngs_modulus);
+    if (!(stiffest > 0.0))
+      error->all(FLERR, "{}: damage is on but every solid type is unbreakable", kStyle);
+    critical_stretch = stretch_given > 0.0 ? stretch_given : 2.0 * drucker_prager.tensile_strength / stiffest;
   }
   neighbor->add_request(this, NeighConst::REQ_FULL);
 }
@@ -346,6 +354,7 @@ void PairCSPMSolid::grow_work_arrays()
   if (atom->nmax <= nmax_alloc) return;
   nmax_alloc = atom->nmax;
   memory->destroy(correction_inverse);
+  memory->destroy(quadratic_rows);
   memory->destroy(total_stress);
   memory->destroy(stress_correction);
   memory->destroy(artificial);
@@ -361,6 +370,7 @@ void PairCSPMSolid::grow_work_arrays()
   memory->create(volume_of, nmax_alloc, "cspm/solid:volume_of");
   memory->create(inverse_density, nmax_alloc, "cspm/solid:inverse_density");
   memory->create(correction_inverse, nmax_alloc, 6, "cspm/solid:correction_inverse");
+  memory->create(quadratic_rows, nmax_alloc, 3 * kMaxQuadraticTerms, "cspm/solid:quadratic_rows");
   memory->create(total_stress, nmax_alloc, 6, "cspm/solid:total_stress");
   memory->create(stress_correction, nmax_alloc, 9, "cspm/solid:stress_correction");
   memory->create(artificial, nmax_alloc, 6, "cspm/solid:artificial");
@@ -409,7 +419,7 @@ void PairCSPMSolid::compute(int eflag, int vflag)
   if (advance && damage_on) update_damage();
 
   comm_mode = CommMode::STATE;
-  comm->forward_comm(this, kForwardState);
+  comm->forward_comm(this, kForwardState + (correction == Correction::CSPM2 ? kForwardQuadratic : 0));
 
   prepare_stress();
   pass_forces(advance);
@@ -532,6 +542,7 @@ void PairCSPMSolid::pass_gradients(const double *density, bool advance)
   double **xsph = fix->xsph_velocity();
   const double support_sq = kernel.support_radius() * kernel.support_radius();
   const bool with_xsph = xsph_eps > 0.0;
+  const double inv_h = 1.0 / kernel.smoothing_length();
   const int inum = list->inum;
   int *ilist = list->ilist;
   int *numneigh = list->numneigh;
@@ -559,6 +570,7 @@ void PairCSPMSolid::pass_gradients(const double *density, bool advance)
     const int *jlist = firstneigh[i];
     const int jnum = numneigh[i];
     const char *bonded = bond_slots(i);
+    QuadraticFit fit(dim);
     for (int jj = 0; jj < jnum; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
       if (!solid_type[type[j]]) continue;
@@ -571,11 +583,16 @@ void PairCSPMSolid::pass_gradients(const double *density, bool advance)
       const double dw_over_r = dw / r;
       neighbour_kernels.push_back({j, jj, w, dw_over_r});
       if (bonded && !bonded[jj]) continue;
-      const double vfac = volume_of[j] * dw_over_r;    // V_j W'/r ; grad_i W_ij = (W'/r) d
-      correction_add(A, vfac, d);
       const double dv[3] = {vest[j][0] - vest[i][0], vest[j][1] - vest[i][1], vest[j][2] - vest[i][2]};
-      for (int a = 0; a < 3; a++)
-        for (int b = 0; b < 3; b++) B[a][b] += vfac * dv[a] * d[b];
+      if (correction == Correction::CSPM2) {
+        const double p[3] = {-d[0] * inv_h, -d[1] * inv_h, -d[2] * inv_h};
+        fit.add(p, volume_of[j] * w);
+      } else {
+        const double vfac = volume_of[j] * dw_over_r;    // V_j W'/r ; grad_i W_ij = (W'/r) d
+        correction_add(A, vfac, d);
+        for (int a = 0; a < 3; a++)
+          for (int b = 0; b < 3; b++) B[a][b] += vfac * dv[a] * d[b];
+      }
       if (with_xsph) {
         const double xw = 2.0 * mass_of[j] / (rho_i + density[j]) * w;
         xs[0] += xw * dv[0];
@@ -585,17 +602,36 @@ void PairCSPMSolid::pass_gradients(const double *density, bool advance)
     }
     kernels_end[i] = static_cast<int>(neighbour_kernels.size());
     double *ainv = correction_inverse[i];
-    if (use_correction) {
-      if (dim == 2) correction_inverse_2d(A, eig_floor, ainv);
-      else correction_inverse_3d(A, eig_floor, ainv);
-    } else {
+    double L[3][3] = {{0.0}};
+    if (correction == Correction::CSPM2) {
+      // second pass over the cached neighbours with the fitted gradient rows
       set_identity(ainv);
+      double *rows = quadratic_rows[i];
+      fit.rows(rows);
+      const NeighbourKernel *last = neighbour_kernels.data() + kernels_end[i];
+      for (const NeighbourKernel *nk = neighbour_kernels.data() + kernels_begin[i]; nk != last; ++nk) {
+        const int j = nk->j;
+        if (bonded && !bonded[nk->slot]) continue;
+        const double p[3] = {(x[j][0] - x[i][0]) * inv_h, (x[j][1] - x[i][1]) * inv_h,
+                             (x[j][2] - x[i][2]) * inv_h};
+        double g[3];
+        quadratic_weight(rows, dim, p, volume_of[j] * nk->w * inv_h, g);
+        const double dv[3] = {vest[j][0] - vest[i][0], vest[j][1] - vest[i][1], vest[j][2] - vest[i][2]};
+        for (int a = 0; a < 3; a++)
+          for (int b = 0; b < 3; b++) L[a][b] += dv[a] * g[b];
+      }
+    } else {
+      if (correction == Correction::CSPM) {
+        if (dim == 2) correction_inverse_2d(A, eig_floor, ainv);
+        else correction_inverse_3d(A, eig_floor, ainv);
+      } else {
+        set_identity(ainv);
+      }
+      double M[3][3];
+      sym_to_matrix(ainv, M);
+      for (int a = 0; a < 3; a++)
+        for (int b = 0; b < 3; b++) L[a][b] = B[a][0] * M[0][b] + B[a][1] * M[1][b] + B[a][2] * M[2][b];
     }
-    double M[3][3];
-    sym_to_matrix(ainv, M);
-    double L[3][3];
-    for (int a = 0; a < 3; a++)
-      for (int b = 0; b < 3; b++) L[a][b] = B[a][0] * M[0][b] + B[a][1] * M[1][b] + B[a][2] * M[2][b];
     if (dim == 2) {
       L[0][2] = L[1][2] = L[2][0] = L[2][1] = L[2][2] = 0.0;
       xs[2] = 0.0;
@@ -668,6 +704,8 @@ void PairCSPMSolid::pass_forces(bool advance)
   const bool with_artstress = artstress_eps > 0.0;
   const bool difference_form = (form == MomentumForm::DIFFERENCE);
   const double inv_w_dx = 1.0 / kernel_at_spacing;
+  const double inv_h = 1.0 / h;
+  const int dim = domain->dimension;
   const int inum = list->inum;
   int *ilist = list->ilist;
   tagint *tag = atom->tag;
@@ -739,7 +777,7 @@ void PairCSPMSolid::pass_forces(bool advance)
         }
       }
       double gi[3], gpair[3];
-      if (use_correction) {
+      if (correction == Correction::CSPM) {
         double gj[3];
         sym_apply(ainv_i, grad, gi);
         sym_apply(correction_inverse[j], grad, gj);
@@ -751,7 +789,29 @@ void PairCSPMSolid::pass_forces(bool advance)
       }
       const double mj = mass_of[j];
       const double rho_j = rho[j];
-      if (difference_form) {
+      if (correction == Correction::CSPM2) {
+        // g_ij with the rows of i, g_ji with the rows of j (p_ji = -p_ij)
+        const double p_ij[3] = {-d[0] * inv_h, -d[1] * inv_h, -d[2] * inv_h};
+        const double p_ji[3] = {d[0] * inv_h, d[1] * inv_h, d[2] * inv_h};
+        double g_ij[3], g_ji[3];
+        quadratic_weight(quadratic_rows[i], dim, p_ij, volume_of[j] * w * inv_h, g_ij);
+        const double *sigma_j = total_stress[j];
+        double s_g_i[3], s_g_j[3];
+        if (difference_form) {
+          double dsig[6];
+          for (int k = 0; k < 6; k++) dsig[k] = sigma_j[k] - sigma_i[k];
+          sym_apply(dsig, g_ij, s_g_i);
+          for (int k = 0; k < 3; k++) acc[k] += inv_rho_i * s_g_i[k];
+        } else {
+          // (1/m_i) [V_i sigma_i g_ij - V_j sigma_j g_ji]: the adjoint of L_i
+          quadratic_weight(quadratic_rows[j], dim, p_ji, volume_of[i] * w * inv_h, g_ji);
+          sym_apply(sigma_i, g_ij, s_g_i);
+          sym_apply(sigma_j, g_ji, s_g_j);
+          const double vi_over_mi = volume_of[i] / mass_of[i];
+          const double vj_over_mi = volume_of[j] / mass_of[i];
+          for (int k = 0; k < 3; k++) acc[k] += vi_over_mi * s_g_i[k] - vj_over_mi * s_g_j[k];
+        }
+      } else if (difference_form) {
         // (1/rho_i) V_j (sigma_j - sigma_i) . A_i^{-1} grad_i W_ij
         double dsig[6];
         for (int k = 0; k < 6; k++) dsig[k] = total_stress[j][k] - sigma_i[k];
@@ -986,6 +1046,8 @@ int PairCSPMSolid::pack_forward_comm(int n, int *list_send, double *buf, int /*p
       for (int c = 0; c < 6; c++) buf[m++] = stress[j][c];
       for (int c = 0; c < 6; c++) buf[m++] = correction_inverse[j][c];
       buf[m++] = damage[j];
+      if (correction == Correction::CSPM2)
+        for (int c = 0; c < kForwardQuadratic; c++) buf[m++] = quadratic_rows[j][c];
     }
   }
   return m;
@@ -1009,6 +1071,8 @@ void PairCSPMSolid::unpack_forward_comm(int n, int first, double *buf)
       for (int c = 0; c < 6; c++) stress[i][c] = buf[m++];
       for (int c = 0; c < 6; c++) correction_inverse[i][c] = buf[m++];
       damage[i] = buf[m++];
+      if (correction == Correction::CSPM2)
+        for (int c = 0; c < kForwardQuadratic; c++) quadratic_rows[i][c] = buf[m++];
     }
   }
 }
@@ -1021,7 +1085,7 @@ void PairCSPMSolid::write_restart_settings(FILE *fp)
 {
   const double h = kernel.smoothing_length();
   const int ints[kRestartInts] = {form == MomentumForm::DIFFERENCE, artstress_principal,
-                                  static_cast<int>(stress_state), plane_keyword_given, use_correction,
+                                  static_cast<int>(stress_state), plane_keyword_given, static_cast<int>(correction),
                                   reinit_every, static_cast<int>(reinit_method), damage_on,
                                   drucker_prager.rankine_cutoff, static_cast<int>(damage_growth),
                                   static_cast<int>(bond_break)};
@@ -1048,7 +1112,7 @@ void PairCSPMSolid::read_restart_settings(FILE *fp)
   artstress_principal = ints[1] != 0;
   stress_state = static_cast<StressState>(ints[2]);
   plane_keyword_given = ints[3] != 0;
-  use_correction = ints[4] != 0;
+  correction = static_cast<Correction>(ints[4]);
   reinit_every = ints[5];
   reinit_method = static_cast<DensityReinit>(ints[6]);
   kernel.set(reals[0], domain->dimension);

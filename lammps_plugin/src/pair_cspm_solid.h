@@ -2,18 +2,22 @@
 // icecspm: pair_style cspm/solid -- CSPM-corrected solid SPH (paper Eqs. 11-20).
 //
 // Per step (full neighbour list, every per-particle sum local, no reverse communication):
-//  pass 1: correction matrix A_i (Eq. 18-20, full matrix) and its regularised inverse, the
-//          corrected velocity gradient L_i = B_i A_i^{-1}, the density rate
+//  pass 1: the corrected velocity gradient L_i, either first order (correction cspm: the
+//          paper's Eqs. 18-20, full matrix A_i with a regularised inverse, L_i = B_i A_i^{-1}) or
+//          second order (correction cspm2, the default: quadratic least-squares weights g_ij,
+//          exact for quadratic fields, cspm_quadratic.h -- first order makes thin plates too
+//          soft), the density rate
 //          drho_i/dt = -rho_i tr(L_i) (continuity, Eq. 12), the Jaumann deviatoric stress rate
 //          (Hooke) and the XSPH velocity; then rho and s are advanced by dt (leapfrog: L uses
 //          the half-step velocity vest = v^{n+1/2} set by fix cspm/solid);
-//  comm:   forward communication of rho, s and A^{-1} to ghosts;
+//  comm:   forward communication of rho, s, D and A^{-1} (or the cspm2 rows) to ghosts;
 //  pass 2: momentum (Eq. 12) in the conservative symmetric corrected form
 //            dv_i/dt = sum_j m_j/(rho_i rho_j) (sigma_i A_i^{-1} + sigma_j A_j^{-1}) grad_i W_ij
 //                      + sum_j m_j (-Pi_ij I + R_ij f_ij^n) G_ij,
 //            G_ij = (A_i^{-1} + A_j^{-1})/2 grad_i W_ij = -G_ji,
 //          (the stress term is the discrete adjoint of L_i and of the continuity equation, so
-//          the elastic power balances exactly; physics.md §2.4(b), SPHinXsys variant),
+//          the elastic power balances exactly; physics.md §2.4(b), SPHinXsys variant); with
+//          cspm2 the same adjoint: (1/m_i) sum_j (V_i sigma_i g_ij - V_j sigma_j g_ji),
 //          or Chen's difference form; Monaghan viscosity Pi_ij (Eq. 14, with the sign fixed to
 //          -Pi for tension-positive stress) and Gray-Monaghan artificial stress R_ij (Eq. 13).
 // During setup (run start, restart) nothing is advanced: forces are recomputed from the stored
@@ -26,6 +30,7 @@
 #ifndef ICECSPM_PAIR_CSPM_SOLID_H
 #define ICECSPM_PAIR_CSPM_SOLID_H
 
+#include "cspm_quadratic.h"
 #include "kernel_quintic.h"
 #include "material_damage.h"
 #include "material_elastic.h"
@@ -42,6 +47,7 @@ class PairCSPMSolid : public LAMMPS_NS::Pair {
  public:
   enum class MomentumForm { SYMMETRIC, DIFFERENCE };
   enum class DensityReinit { NONE, SHEPARD, MLS };
+  enum class Correction { NONE, CSPM, CSPM2 };    // plain SPH, first order, second order
 
   PairCSPMSolid(LAMMPS_NS::LAMMPS *);
   ~PairCSPMSolid() override;
@@ -89,7 +95,7 @@ class PairCSPMSolid : public LAMMPS_NS::Pair {
   double xsph_eps = 0.5;
   StressState stress_state = StressState::THREE_D;
   bool plane_keyword_given = false;
-  bool use_correction = true;
+  Correction correction = Correction::CSPM2;
   double eig_floor = 0.1;
   int reinit_every = 0;
   DensityReinit reinit_method = DensityReinit::NONE;
@@ -118,6 +124,7 @@ class PairCSPMSolid : public LAMMPS_NS::Pair {
   // per atom (local + ghost), pair-private work arrays
   int nmax_alloc = 0;
   double **correction_inverse = nullptr;    // A_i^{-1}, 6 comps
+  double **quadratic_rows = nullptr;        // cspm2: gradient rows R_i (d x 5 or 3 x 9)
   double **total_stress = nullptr;          // sigma_i = s_i - p_i I, 6 comps
   double **stress_correction = nullptr;     // sigma_i A_i^{-1}, 3x3 row-major
   double **artificial = nullptr;            // R_i, 6 comps

@@ -1,0 +1,174 @@
+// SPDX-License-Identifier: GPL-2.0-only
+// Unit tests of cspm_quadratic.h: the second-order gradient weights reproduce the gradient of
+// any quadratic field exactly (to round-off) at interior, free-surface and corner particles of a
+// randomly perturbed lattice in 2D and 3D, where the first-order CSPM gradient does not; the
+// linear fallback takes over where the quadratic moment matrix is singular.
+// Prints "N passed, N failed" last; exit code 1 on any failure.
+
+#include "cspm_correction.h"
+#include "cspm_quadratic.h"
+#include "kernel_quintic.h"
+
+#include <cmath>
+#include <cstdio>
+#include <random>
+#include <vector>
+
+using namespace icecspm;
+
+namespace {
+int passed = 0, failed = 0;
+void check(bool ok, const char *what, double value)
+{
+  if (ok) {
+    passed++;
+  } else {
+    failed++;
+    std::printf("FAIL: %s (value %.3e)\n", what, value);
+  }
+}
+
+struct Point {
+  double x[3];
+};
+
+// quadratic test field and its exact gradient
+double field(const double x[3], int dim)
+{
+  double f = 0.7 + 1.3 * x[0] - 0.4 * x[1] + 2.0 * x[0] * x[0] - 1.1 * x[0] * x[1] + 0.6 * x[1] * x[1];
+  if (dim == 3) f += 0.9 * x[2] + 0.5 * x[2] * x[2] - 0.8 * x[0] * x[2] + 0.3 * x[1] * x[2];
+  return f;
+}
+void field_gradient(const double x[3], int dim, double g[3])
+{
+  g[0] = 1.3 + 4.0 * x[0] - 1.1 * x[1];
+  g[1] = -0.4 - 1.1 * x[0] + 1.2 * x[1];
+  g[2] = 0.0;
+  if (dim == 3) {
+    g[0] += -0.8 * x[2];
+    g[1] += 0.3 * x[2];
+    g[2] = 0.9 + 1.0 * x[2] - 0.8 * x[0] + 0.3 * x[1];
+  }
+}
+
+void lattice_test(int dim, int n, unsigned seed)
+{
+  const double dx = 0.01, h = 1.2 * dx, volume = std::pow(dx, dim);
+  QuinticKernel kernel(h, dim);
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> jitter(-0.2 * dx, 0.2 * dx);
+  std::vector<Point> pts;
+  const int nz = dim == 3 ? n : 1;
+  for (int i = 0; i < n; i++)
+    for (int j = 0; j < n; j++)
+      for (int k = 0; k < nz; k++) {
+        Point p{{i * dx + jitter(rng), j * dx + jitter(rng), dim == 3 ? k * dx + jitter(rng) : 0.0}};
+        pts.push_back(p);
+      }
+  double worst_quadratic = 0.0, worst_first_order_surface = 0.0;
+  int fits[3] = {0, 0, 0};
+  const double support = kernel.support_radius();
+  for (size_t a = 0; a < pts.size(); a++) {
+    const double *xi = pts[a].x;
+    QuadraticFit fit(dim);
+    double A[6] = {0, 0, 0, 0, 0, 0};
+    for (size_t b = 0; b < pts.size(); b++) {
+      if (a == b) continue;
+      const double *xj = pts[b].x;
+      const double p[3] = {(xj[0] - xi[0]) / h, (xj[1] - xi[1]) / h, (xj[2] - xi[2]) / h};
+      const double r = h * std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
+      if (r >= support) continue;
+      fit.add(p, volume * kernel.value(r));
+      const double d[3] = {xi[0] - xj[0], xi[1] - xj[1], xi[2] - xj[2]};
+      correction_add(A, volume * kernel.derivative(r) / r, d);
+    }
+    double rows[3 * kMaxQuadraticTerms];
+    fits[fit.rows(rows)]++;
+    double ainv[6];
+    if (dim == 2) correction_inverse_2d(A, 0.1, ainv);
+    else correction_inverse_3d(A, 0.1, ainv);
+    double grad[3] = {0, 0, 0}, grad1[3] = {0, 0, 0};
+    const double fi = field(xi, dim);
+    for (size_t b = 0; b < pts.size(); b++) {
+      if (a == b) continue;
+      const double *xj = pts[b].x;
+      const double p[3] = {(xj[0] - xi[0]) / h, (xj[1] - xi[1]) / h, (xj[2] - xi[2]) / h};
+      const double r = h * std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
+      if (r >= support) continue;
+      double g[3];
+      quadratic_weight(rows, dim, p, volume * kernel.value(r) / h, g);
+      const double df = field(xj, dim) - fi;
+      for (int k = 0; k < 3; k++) grad[k] += df * g[k];
+      const double d[3] = {xi[0] - xj[0], xi[1] - xj[1], xi[2] - xj[2]};
+      double gw[3] = {kernel.derivative(r) / r * d[0], kernel.derivative(r) / r * d[1],
+                      kernel.derivative(r) / r * d[2]};
+      double cg[3];
+      sym_apply(ainv, gw, cg);
+      for (int k = 0; k < 3; k++) grad1[k] += volume * df * cg[k];
+    }
+    double exact[3];
+    field_gradient(xi, dim, exact);
+    double norm = 0.0, err = 0.0, err1 = 0.0;
+    for (int k = 0; k < dim; k++) {
+      norm += exact[k] * exact[k];
+      err += (grad[k] - exact[k]) * (grad[k] - exact[k]);
+      err1 += (grad1[k] - exact[k]) * (grad1[k] - exact[k]);
+    }
+    worst_quadratic = std::fmax(worst_quadratic, std::sqrt(err / norm));
+    bool surface = false;
+    for (int k = 0; k < dim; k++) {
+      const double c = xi[k] / dx;
+      if (c < 0.5 || c > n - 1.5) surface = true;
+    }
+    if (surface) worst_first_order_surface = std::fmax(worst_first_order_surface, std::sqrt(err1 / norm));
+  }
+  std::printf("%dD %d^%d perturbed lattice: quadratic fits %d, linear fallbacks %d, none %d; "
+              "max rel gradient error: second order %.2e, first-order CSPM at the surface %.2e\n",
+              dim, n, dim, fits[2], fits[1], fits[0], worst_quadratic, worst_first_order_surface);
+  check(fits[1] == 0 && fits[0] == 0, "every particle of a block gets the quadratic fit", fits[1] + fits[0]);
+  check(worst_quadratic < 1.0e-9, "second-order gradient of a quadratic field is exact", worst_quadratic);
+  check(worst_first_order_surface > 1.0e-3, "first-order CSPM misses the quadratic field at the surface",
+        worst_first_order_surface);
+}
+
+void fallback_test()
+{
+  // three collinear points around the origin: the quadratic moment matrix is singular in 2D,
+  // the linear one too (all along x) -> no fit; add off-line points for the linear fallback
+  const double h = 1.0;
+  QuadraticFit line(2);
+  const double pa[3] = {1.0, 0.0, 0.0}, pb[3] = {-1.0, 0.0, 0.0};
+  line.add(pa, 1.0);
+  line.add(pb, 1.0);
+  double rows[3 * kMaxQuadraticTerms];
+  check(line.rows(rows) == 0, "collinear neighbours: no gradient fit", 0.0);
+  QuadraticFit three(2);
+  const double p1[3] = {1.0, 0.0, 0.0}, p2[3] = {0.0, 1.0, 0.0}, p3[3] = {-1.0, -1.0, 0.0};
+  three.add(p1, 1.0);
+  three.add(p2, 1.0);
+  three.add(p3, 1.0);
+  const int kind = three.rows(rows);
+  check(kind == 1, "three neighbours: linear fallback", kind);
+  // the linear fallback reproduces a linear field f = 2 x - 3 y exactly
+  double g[3], grad[2] = {0.0, 0.0};
+  const double *ps[3] = {p1, p2, p3};
+  for (const double *p : ps) {
+    quadratic_weight(rows, 2, p, 1.0 / h, g);
+    const double df = 2.0 * p[0] - 3.0 * p[1];
+    grad[0] += df * g[0];
+    grad[1] += df * g[1];
+  }
+  check(std::fabs(grad[0] - 2.0) < 1e-12 && std::fabs(grad[1] + 3.0) < 1e-12,
+        "linear fallback is exact for linear fields", std::fabs(grad[0] - 2.0) + std::fabs(grad[1] + 3.0));
+}
+}    // namespace
+
+int main()
+{
+  lattice_test(2, 14, 11u);
+  lattice_test(2, 14, 12u);
+  lattice_test(3, 8, 13u);
+  fallback_test();
+  std::printf("%d passed, %d failed\n", passed, failed);
+  return failed == 0 ? 0 : 1;
+}
