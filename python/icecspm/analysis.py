@@ -100,3 +100,91 @@ def count_fragments(positions, link: float) -> tuple[int, np.ndarray]:
     g = coo_matrix((np.ones(len(pairs)), (pairs[:, 0], pairs[:, 1])), shape=(n, n))
     ncomp, labels = connected_components(g, directed=False)
     return int(ncomp), labels
+
+
+# --------------------------------------------------------------------------- fracture
+__all__ += ["first_index", "moving_average", "fit_slope", "max_pair_stretch",
+            "fragment_sizes", "paper_reference"]
+
+
+def first_index(mask) -> int | None:
+    """Index of the first True of a boolean sequence, or None."""
+    m = np.asarray(mask, dtype=bool)
+    idx = np.flatnonzero(m)
+    return int(idx[0]) if idx.size else None
+
+
+def moving_average(y, window: int) -> np.ndarray:
+    """Centred running mean over ``window`` samples (shorter, renormalised at the ends)."""
+    y = np.asarray(y, dtype=float)
+    if window < 1:
+        raise IcecspmError(f"moving_average: window must be >= 1, got {window}")
+    if window == 1 or y.size == 0:
+        return y.copy()
+    ker = np.ones(window)
+    num = np.convolve(y, ker, mode="same")
+    den = np.convolve(np.ones_like(y), ker, mode="same")
+    return num / den
+
+
+def fit_slope(x, y) -> float:
+    """Least-squares slope dy/dx of (x, y) (>= 2 points with distinct x)."""
+    x = np.asarray(x, dtype=float)
+    y = np.asarray(y, dtype=float)
+    if x.size < 2 or np.ptp(x) == 0.0:
+        raise IcecspmError(f"fit_slope: need >= 2 points with distinct x, got {x.size}")
+    return float(np.polyfit(x, y, 1)[0])
+
+
+def max_pair_stretch(x0, x, link: float) -> tuple[float, tuple[int, int]]:
+    """Largest stretch r/r0 - 1 over the pairs closer than ``link`` in the reference
+    positions x0 (the bonds of pair_style cspm/solid are those within 3h); returns
+    (stretch, (index_i, index_j))."""
+    from scipy.spatial import cKDTree
+
+    x0 = np.asarray(x0, dtype=float)
+    x = np.asarray(x, dtype=float)
+    if x0.shape != x.shape or x0.ndim != 2 or len(x0) < 2:
+        raise IcecspmError("max_pair_stretch: x0 and x must be the same (N >= 2, d) shape")
+    pairs = cKDTree(x0).query_pairs(link, output_type="ndarray")
+    if len(pairs) == 0:
+        raise IcecspmError(f"max_pair_stretch: no pairs closer than {link}")
+    r0 = np.linalg.norm(x0[pairs[:, 0]] - x0[pairs[:, 1]], axis=1)
+    r = np.linalg.norm(x[pairs[:, 0]] - x[pairs[:, 1]], axis=1)
+    s = r / r0 - 1.0
+    k = int(np.argmax(s))
+    return float(s[k]), (int(pairs[k, 0]), int(pairs[k, 1]))
+
+
+def fragment_sizes(labels) -> list[int]:
+    """Atoms per fragment (labels > 0, e.g. compute cspm/fragment/atom), largest first."""
+    lab = np.asarray(labels)
+    _, counts = np.unique(lab[lab > 0], return_counts=True)
+    return sorted(counts.tolist(), reverse=True)
+
+
+def paper_reference(path=None) -> dict:
+    """The paper's printed numbers, read at run time from shared/data/paper_reference.json.
+
+    Search order: ``path``; $ICECSPM_PAPER_REFERENCE; ``shared/data/paper_reference.json``
+    in a parent folder of this package (the project layout: repo next to shared/).
+    """
+    import json
+    import os
+
+    candidates = []
+    if path is not None:
+        candidates.append(Path(path))
+    if os.environ.get("ICECSPM_PAPER_REFERENCE"):
+        candidates.append(Path(os.environ["ICECSPM_PAPER_REFERENCE"]))
+    here = Path(__file__).resolve()
+    candidates += [p / "shared" / "data" / "paper_reference.json" for p in here.parents]
+    for c in candidates:
+        if c.is_file():
+            try:
+                return json.loads(c.read_text())
+            except ValueError as exc:
+                raise IcecspmError(f"{c}: not valid JSON ({exc})") from None
+    raise IcecspmError("paper_reference.json not found (set ICECSPM_PAPER_REFERENCE or keep "
+                       "shared/data/ next to the repository); looked in: "
+                       + ", ".join(str(c) for c in candidates[:3]) + ", ...")

@@ -16,7 +16,8 @@ from .errors import IcecspmError, LammpsRunError
 
 __all__ = ["main", "build_parser"]
 
-VALIDATION_NAMES = ("patch-test", "bar-wave", "oscillating-plate", "rings", "parallel-restart")
+VALIDATION_NAMES = ("patch-test", "bar-wave", "oscillating-plate", "rings", "parallel-restart",
+                    "tension", "fragments", "three-point-bending")
 
 
 def _np(text: str) -> int:

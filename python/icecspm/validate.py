@@ -1,5 +1,5 @@
 # SPDX-License-Identifier: GPL-2.0-only
-"""Validation cases (validation.md rows A, B, F): one function per case returning Rows.
+"""Validation cases (validation.md rows A, B, C, F): one function per case returning Rows.
 
 Each function renders its case(s) into ``out/<case>/<variant>``, runs LAMMPS, reduces the
 output and compares it with a reference computed from the case's own parameters
@@ -17,14 +17,16 @@ from typing import Callable, TextIO
 import numpy as np
 
 from . import analysis, analytic
-from .cases import BarWave, MomentumBlock, OscillatingPlate, ParallelBlock, PatchTest, Rings
+from .cases import (BarWave, FragmentBar, MomentumBlock, OscillatingPlate, ParallelBlock, PatchTest,
+                    Rings, Tension, ThreePointBending)
 from .dumps import read_frames
 from .errors import IcecspmError
 from .report import Row, new_figure, save_figure
 from .run import run_case
 
 __all__ = ["VALIDATIONS", "validate_patch_test", "validate_bar_wave",
-           "validate_oscillating_plate", "validate_rings", "validate_parallel_restart"]
+           "validate_oscillating_plate", "validate_rings", "validate_parallel_restart",
+           "validate_tension", "validate_fragments", "validate_three_point_bending"]
 
 SRC_EXACT = "exact (linear field reproduced by CSPM, physics.md §2.3/§9.7)"
 
@@ -296,6 +298,342 @@ def validate_parallel_restart(resolution: str = "quick", out="runs/validate", np
     return rows
 
 
+# ====================================================================== C: strength tests
+#: (label, mode, overrides, kind): the strength rows of validate_tension.  The style defaults
+#: are the model under test; "DP onset alone" switches the bond-stretch criterion off
+#: (stretch 1) to show the Drucker-Prager onset by itself; artificial stress on is shown
+#: beside them (informational: the style default is off).
+TENSION_VARIANTS = (
+    ("uniaxial-tension", "uniaxial-tension", {}, "rel"),
+    ("uniaxial-compression", "uniaxial-compression", {}, "rel"),
+    ("equibiaxial-tension", "equibiaxial-tension", {}, "rel"),
+    ("uniaxial-tension-dp-only", "uniaxial-tension", {"stretch": 1.0}, "rel"),
+    ("equibiaxial-tension-dp-only", "equibiaxial-tension", {"stretch": 1.0}, "rel"),
+    ("uniaxial-tension-artstress", "uniaxial-tension", {"eps_r": 0.3, "n_as": 4.0}, "info"),
+)
+
+
+def _nominal_stress(case, h: dict) -> np.ndarray:
+    """Gauge-mean stress magnitude along the loading path (Pa)."""
+    sxx, syy = h["c_g[1]"], h["c_g[2]"]
+    if case.mode == "uniaxial-compression":
+        return -sxx
+    if case.biaxial:
+        return 0.5 * (sxx + syy)
+    return sxx
+
+
+def validate_tension(resolution: str = "quick", out="runs/validate", nprocs: int = 1,
+                     progress: TextIO | None = sys.stderr) -> list[Row]:
+    """Uniaxial tension/compression and equibiaxial tension of a 2D plane-stress block: the
+    gauge-mean stress at the last step before the first failure (damage or broken bond) vs
+    the fitted Drucker-Prager surface (validation.md C row 1, physics.md §4.2/§9.6)."""
+    out = Path(out) / "tension"
+    rows: list[Row] = []
+    details: dict = {}
+    fig, (ax, ax2) = new_figure(1, 2, figsize=(11, 4))
+    for label, mode, kw, kind in TENSION_VARIANTS:
+        case = Tension.for_resolution(resolution, mode=mode, **kw)
+        run_dir = out / label
+        res = run_case(case, run_dir, nprocs=nprocs, progress=progress)
+        h = analysis.read_history_columns(run_dir / "history.dat")
+        sig = _nominal_stress(case, h)
+        bonds0 = h["c_bonds"][0]
+        k_fail = analysis.first_index((h["c_dmax"] > 0.0) | (h["c_bonds"] < bonds0))
+        ref = case.reference_strength()
+        alpha, k = analytic.drucker_prager_fit(case.sigma_t, case.sigma_c)
+        src = (f"Drucker-Prager fitted to sigma_t = {case.sigma_t:.4g}, sigma_c = "
+               f"{case.sigma_c:.4g} Pa (alpha = {alpha:.5f}, k = {k:.5g} Pa): s = k/(sqrt(J2) "
+               f"+ alpha I1) along {case.direction} (physics.md §4.2)")
+        d = {"mode": mode, "overrides": kw, "steps": case.total_steps, "dt": case.dt,
+             "natoms": case.particles().n, "wall_seconds": res.wall_seconds,
+             "reference_strength": ref}
+        value = None
+        if k_fail is None:
+            d["failure"] = "none within the run"
+        else:
+            kb = max(k_fail - 1, 0)
+            t_b = float(h["v_t"][kb])
+            value = float(sig[kb])
+            by_damage = bool(h["c_dmax"][k_fail] > 0.0)
+            by_bond = bool(h["c_bonds"][k_fail] < bonds0)
+            d.update({
+                "failure_step": int(h["TimeStep"][k_fail]),
+                "failure_by": ("damage" if by_damage else "") + (" and " if by_damage and
+                                                                  by_bond else "")
+                + ("broken bonds (stretch)" if by_bond else ""),
+                "stress_at_last_step_before_failure": value,
+                "gauge_sigma_xx": float(h["c_g[1]"][kb]), "gauge_sigma_yy": float(h["c_g[2]"][kb]),
+                "gauge_sigma1_mean_min_max": [float(h["c_g[3]"][kb]), float(h["c_glo"][kb]),
+                                              float(h["c_ghi"][kb])],
+                "loading_modulus_times_strain": case.loading_modulus * case.rate * t_b,
+                "nominal_strain": case.rate * t_b,
+            })
+            # pair stretch vs nominal strain on the last dump frame before the failure
+            frames = [f for f in read_frames(run_dir / "dump.tension")
+                      if f.step < int(h["TimeStep"][k_fail])]
+            if len(frames) >= 2 and frames[-1].step > 0:
+                x0 = frames[0].positions[:, :2]
+                s_max, (i, j) = analysis.max_pair_stretch(x0, frames[-1].positions[:, :2],
+                                                          3.0 * case.h)
+                eps = case.rate * frames[-1].step * case.dt
+                d["max_bond_stretch_over_nominal_strain"] = {
+                    "step": frames[-1].step, "value": s_max / eps, "critical_stretch":
+                    case.critical_stretch, "pair_ids": [int(frames[0]["id"][i]),
+                                                        int(frames[0]["id"][j])],
+                    "pair_x0": [x0[i].tolist(), x0[j].tolist()]}
+            ax.plot(case.loading_modulus * case.rate * h["v_t"] / 1e6, sig / 1e6,
+                    label=label)
+            ax.plot([case.loading_modulus * case.rate * t_b / 1e6], [value / 1e6], "k.")
+        details[label] = d
+        what = {"uniaxial-tension": "uniaxial tension", "uniaxial-compression":
+                "uniaxial compression |sigma_xx|", "equibiaxial-tension":
+                "equibiaxial tension (sigma_xx + sigma_yy)/2"}[mode]
+        config = ("style defaults (DP onset + bond stretch s_c = 2 sigma_t/E)" if not kw else
+                  "DP onset alone (stretch 1: bond-stretch criterion off)" if "stretch" in kw
+                  else "artificial stress 0.3/4 on (informational)")
+        rows.append(Row("tension", f"{what}: gauge-mean stress at failure [Pa], {config}",
+                        value, ref, src, 0.03, resolution, kind=kind))
+    ax.set_xlabel("loading modulus x strain [MPa]")
+    ax.set_ylabel("gauge-mean stress [MPa]")
+    ax.legend(fontsize=7)
+    ax.set_title("strength tests (dots: last step before the first failure)")
+    last = read_frames(out / "uniaxial-tension" / "dump.tension")[-1]
+    sc = ax2.scatter(last["x"], last["y"], c=last["c_s[1]"], s=14, cmap="inferno_r",
+                     vmin=0.0, vmax=1.0)
+    fig.colorbar(sc, ax=ax2, label="damage D")
+    ax2.set_aspect("equal")
+    ax2.set_title(f"uniaxial tension, style defaults: damage at step {last.step}")
+    save_figure(fig, out / "tension.png")
+    _write_details(out, "tension", details)
+    return rows
+
+
+# ====================================================================== C/F: fragments
+def validate_fragments(resolution: str = "quick", out="runs/validate", nprocs: int = 1,
+                       progress: TextIO | None = sys.stderr) -> list[Row]:
+    """Notched bar torn apart by its own inertia on 1 and 2 ranks and across a restart:
+    2 fragments each, identical labels, damage and intact-bond counts (validation.md F).
+    nprocs is ignored: the case itself runs 1 and 2 ranks."""
+    out = Path(out) / "fragments"
+    runs = (("np1", {}, 1), ("np2", {}, 2), ("restart", {"mode": "restart"}, 1))
+    frames = {}
+    details: dict = {}
+    rows: list[Row] = []
+    src = "validation.md F: damage / broken bonds identical across ranks and restart"
+    for label, kw, n in runs:
+        case = FragmentBar.for_resolution(resolution, **kw)
+        res = run_case(case, out / label, nprocs=n, progress=progress)
+        fr = read_frames(out / label / "dump.final")[-1]
+        frames[label] = fr
+        sizes = analysis.fragment_sizes(fr["c_frag"])
+        details[label] = {"ranks": n, "steps": case.total_steps, "natoms": fr.n,
+                          "fragment_sizes": sizes,
+                          "damaged_atoms": int(np.sum(fr["c_s[1]"] >= 1.0 - 1e-6)),
+                          "intact_bond_ends": int(fr["c_s[6]"].sum()),
+                          "wall_seconds": res.wall_seconds}
+        rows.append(Row("fragments", f"{label}: fragments after {case.total_steps} steps",
+                        len(sizes), 2, "the notch and the symmetric pull split the bar in two "
+                        "(lead's measurement; compute cspm/fragment/atom)", 0.0, resolution))
+    ref = frames["np1"]
+    span = float(np.max(np.ptp(ref.positions[:, :2], axis=0)))
+    for label in ("np2", "restart"):
+        fr = frames[label]
+        if not np.array_equal(fr["id"], ref["id"]):
+            raise IcecspmError(f"fragments: atom ids of {label} differ from np1")
+        dl = int(np.sum(fr["c_frag"] != ref["c_frag"]))
+        db = int(np.sum(np.abs(fr["c_s[6]"] - ref["c_s[6]"])))
+        dd = int(np.sum(fr["c_s[1]"] != ref["c_s[1]"]))
+        dx = float(np.max(np.abs(fr.positions - ref.positions)) / span)
+        details[label].update({"label_differences": dl, "bond_count_differences": db,
+                               "damage_differences": dd, "max_position_diff_over_span": dx})
+        what = "2 vs 1 ranks" if label == "np2" else "restart at half vs uninterrupted"
+        rows.append(Row("fragments", f"{what}: atoms with a different fragment label", dl, 0.0,
+                        src, 0.0, resolution, kind="max"))
+        rows.append(Row("fragments", f"{what}: atoms with a different damage D", dd, 0.0,
+                        src, 0.0, resolution, kind="max"))
+        rows.append(Row("fragments", f"{what}: sum |difference| of intact-bond counts", db, 0.0,
+                        src, 0.0, resolution, kind="max"))
+    fig, axes = new_figure(3, 1, figsize=(7, 7), sharex=True)
+    for ax, label in zip(axes, frames):
+        fr = frames[label]
+        lab = fr["c_frag"]
+        ax.scatter(fr["x"], fr["y"], c=np.where(lab > 0, lab % 7 + 1, 0), cmap="tab10", s=10,
+                   vmin=0, vmax=9)
+        ax.set_aspect("equal")
+        ax.set_title(f"{label}: fragments {details[label]['fragment_sizes']}, "
+                     f"{details[label]['damaged_atoms']} damaged (grey)", fontsize=9)
+    save_figure(fig, out / "fragments.png")
+    _write_details(out, "fragments", details)
+    return rows
+
+
+# ====================================================================== C: 3-point bending
+#: second loading speed of the rate check (validation.md C: same strength +-2% at two speeds)
+TPB_SPEED_FACTOR = 2.0
+#: running-mean window of the load, in fundamental bending periods T1: removes the contact
+#: chatter of the rigid rollers (one-sample spikes of +-10%) and keeps the loading curve
+TPB_SMOOTHING_PERIODS = 0.05
+#: load window of the elastic-slope fit, fractions of the (smoothed) peak load, before it
+TPB_FIT_WINDOW = (0.2, 0.6)
+
+
+def _bending_curve(case, run_dir: Path) -> dict:
+    """Load, deflection, peak, slope and strength of one three-point-bending run."""
+    h = analysis.read_history_columns(run_dir / "history.dat")
+    t = h["v_t"]
+    P = h["v_P"]
+    defl = 0.5 * (h["v_ysl"] + h["v_ysr"]) - h["v_ym"]
+    defl = defl - defl[0]
+    dt_s = float(np.median(np.diff(t))) if t.size > 1 else case.dt
+    w = max(1, int(round(TPB_SMOOTHING_PERIODS * case.bending_period / dt_s)))
+    Ps = analysis.moving_average(P, w)
+    k = int(np.argmax(Ps))
+    lo, hi = TPB_FIT_WINDOW
+    sel = (Ps >= lo * Ps[k]) & (Ps <= hi * Ps[k]) & (np.arange(P.size) < k)
+    slope = analysis.fit_slope(defl[sel], Ps[sel]) if sel.sum() >= 2 else None
+    dmg_col = "c_dmax"
+    k_dmg = analysis.first_index(h[dmg_col] > 0.0)
+    k_bond = analysis.first_index(h["c_bonds"] < h["c_bonds"][0]) if "c_bonds" in h else None
+    firsts = [i for i in (k_dmg, k_bond) if i is not None]
+    k_first = min(firsts) if firsts else None
+    return {
+        "t": t, "P": P, "P_smooth": Ps, "deflection": defl, "indenter": h["v_dind"],
+        "supports": h["v_Psl"] + h["v_Psr"],
+        "peak_load": float(Ps[k]), "peak_time": float(t[k]), "peak_deflection": float(defl[k]),
+        "peak_load_raw": float(np.max(P)), "smoothing_samples": w,
+        "strength": case.strength(float(Ps[k])),
+        "slope": slope, "fit_points": int(sel.sum()),
+        "load_before_first_failure": None if k_first is None else float(Ps[max(k_first - 1, 0)]),
+        "first_failure_time": None if k_first is None else float(t[k_first]),
+        "first_failure_by": None if k_first is None else
+        ("bond stretch" if k_bond is not None and k_bond == k_first else "damage"),
+        "final_time": float(t[-1]), "samples": int(t.size),
+    }
+
+
+def validate_three_point_bending(resolution: str = "quick", out="runs/validate",
+                                 nprocs: int = 1, progress: TextIO | None = sys.stderr,
+                                 levels=None) -> list[Row]:
+    """Three-point bending of the paper's ice beam (validation.md C row 2, physics.md §7):
+    elastic slope vs 48EI/L0^3, flexural strength (Eq. 21) at the peak load vs the
+    experiment's 2.50 MPa (a target at SPH2/SPH3, as validation.md states) and the paper's
+    SPH values, the same strength at two loading speeds, and LAMMPS' peri/pmb beside it.
+
+    ``levels``: grids to run (default: coarse at quick; SPH1, SPH2, SPH3 at paper).
+    """
+    out = Path(out) / "three-point-bending"
+    paper = analysis.paper_reference()["three_point_bending"]
+    sph_paper = {k: 1e6 * v for k, v in paper["sph_flexural_strength_MPa"].items()}
+    sigma_exp = 1e6 * paper["experiment_flexural_strength_MPa"]
+    src_paper = "shared/data/paper_reference.json three_point_bending"
+    if levels is None:
+        levels = ("coarse",) if resolution == "quick" else ("SPH1", "SPH2", "SPH3")
+    rows: list[Row] = []
+    details: dict = {}
+    for level in levels:
+        base = ThreePointBending.for_resolution(resolution, level=level)
+        variants = (("cspm", base), ("cspm-fast", base.replace(
+            speed=TPB_SPEED_FACTOR * base.speed)), ("pmb", base.replace(model="pmb")))
+        curves = {}
+        for label, case in variants:
+            run_dir = out / level / label
+            res = run_case(case, run_dir, nprocs=nprocs, progress=progress)
+            c = _bending_curve(case, run_dir)
+            c.update({"wall_seconds": res.wall_seconds, "nprocs": nprocs,
+                      "steps_run": res.last_step, "speed": case.speed, "dt": case.dt,
+                      "natoms": case.particles().n})
+            curves[label] = c
+        k_eb = base.stiffness_euler_bernoulli()
+        k_ti = base.stiffness_timoshenko()
+        L0 = base.span
+        d = {"span_L0_assumed": L0, "dx": base.dx, "grid": [base.n_length, base.n_thick,
+                                                             base.n_thick],
+             "stiffness_euler_bernoulli": k_eb, "stiffness_timoshenko": k_ti,
+             "shear_share_of_deflection": 1.0 - k_ti / k_eb,
+             "failure_load_at_sigma_t": base.failure_load(),
+             "outer_particle_onset_strength": base.sigma_t * base.height /
+             (base.height - base.dx),
+             "smoothing_window_T1": TPB_SMOOTHING_PERIODS, "fit_window": TPB_FIT_WINDOW,
+             "runs": {k: {kk: vv for kk, vv in v.items() if not isinstance(vv, np.ndarray)}
+                      for k, v in curves.items()}}
+        details[level] = d
+        src_eb = (f"48 E I / L0^3 with the case's E, I = b h^3/12, L0 = {L0} m (assumed span); "
+                  f"Timoshenko (kappa = 5/6) is {k_ti:.4g} N/m, shear = "
+                  f"{100 * (1 - k_ti / k_eb):.1f}% of the deflection")
+        cs, cf, pm = curves["cspm"], curves["cspm-fast"], curves["pmb"]
+        tag = f"{level} ({base.n_length}x{base.n_thick}x{base.n_thick})"
+        rows.append(Row("three-point-bending", f"{tag}: elastic slope P/deflection [N/m]",
+                        cs["slope"], k_eb, src_eb, 0.05, resolution))
+        rows.append(Row("three-point-bending", f"{tag}: elastic slope vs Timoshenko [N/m]",
+                        cs["slope"], k_ti, "Timoshenko beam, kappa = 5/6 (physics.md §7.3)",
+                        0.05, resolution, kind="info"))
+        target = level in ("SPH2", "SPH3")
+        rows.append(Row("three-point-bending",
+                        f"{tag}: flexural strength 3 P L0/(2 b h^2) at the peak load [Pa]",
+                        cs["strength"], sigma_exp,
+                        f"experiment ({src_paper}: experiment_flexural_strength_MPa); "
+                        "validation.md C: within 4% at SPH2 and SPH3" +
+                        ("" if target else " (not a target at this grid: informational)"),
+                        0.04, resolution, kind="rel" if target else "info"))
+        if level in sph_paper:
+            rows.append(Row("three-point-bending",
+                            f"{tag}: flexural strength vs the paper's SPH [Pa]",
+                            cs["strength"], sph_paper[level],
+                            f"paper's SPH result ({src_paper}: sph_flexural_strength_MPa)",
+                            0.04, resolution, kind="info"))
+        rows.append(Row("three-point-bending",
+                        f"{tag}: strength at {TPB_SPEED_FACTOR:g} x speed / strength at "
+                        f"{base.speed:g} m/s", cf["strength"] / cs["strength"], 1.0,
+                        "validation.md C: same strength +-2% at two loading speeds "
+                        "(quasi-static loading)", 0.02, resolution))
+        rows.append(Row("three-point-bending",
+                        f"{tag}: LAMMPS peri/pmb elastic slope [N/m]", pm["slope"], k_eb,
+                        src_eb + "; PMB (nu = 1/4 built in), c calibrated to k = 2E/3 on the "
+                        "discrete family", 0.05, resolution, kind="info"))
+        rows.append(Row("three-point-bending",
+                        f"{tag}: LAMMPS peri/pmb flexural strength [Pa]", pm["strength"],
+                        sigma_exp, f"experiment ({src_paper}); PMB critical stretch "
+                        f"s0 = sigma_t/E = {base.replace(model='pmb').pmb_critical_stretch:.4g}",
+                        0.04, resolution, kind="info"))
+        _plot_bending(base, curves, out / level)
+    _write_details(out, "three-point-bending", details)
+    return rows
+
+
+def _plot_bending(case, curves: dict, out: Path) -> None:
+    fig, (a1, a2) = new_figure(1, 2, figsize=(11, 4))
+    for label, c in curves.items():
+        a1.plot(c["t"] * 1e3, c["P_smooth"], label=f"{label} ({c['speed'] * 1e3:g} mm/s)")
+        a2.plot(c["deflection"] * 1e3, c["P_smooth"], label=label)
+    d = np.linspace(0.0, max(c["peak_deflection"] for c in curves.values()), 20)
+    a2.plot(d * 1e3, case.stiffness_euler_bernoulli() * d, "k--", lw=0.8, label="48EI/L0^3")
+    a2.plot(d * 1e3, case.stiffness_timoshenko() * d, "k:", lw=0.8, label="Timoshenko")
+    a2.axhline(case.failure_load(), color="grey", lw=0.6)
+    a1.set_xlabel("t [ms]")
+    a1.set_ylabel(f"indenter load P [N] (running mean {TPB_SMOOTHING_PERIODS:g} T1)")
+    a2.set_xlabel("mid-span deflection [mm]")
+    a2.set_ylabel("P [N]")
+    a1.legend(fontsize=7)
+    a2.legend(fontsize=7)
+    a1.set_title(f"three-point bending {case.level}, L0 = {case.span} m (assumed)")
+    save_figure(fig, out / "load_curves.png")
+    fig, axes = new_figure(2, 1, figsize=(10, 5), sharex=True)
+    for ax, label, col in ((axes[0], "cspm", "c_s[1]"), (axes[1], "pmb", "c_dmg")):
+        path = out / label / "dump.final"
+        if not path.is_file():
+            continue
+        fr = read_frames(path)[-1]
+        front = fr["z"] < fr["z"].min() + 0.5 * case.dx  # the front face (z = 0 layer)
+        sc = ax.scatter(fr["x"][front], fr["y"][front], c=fr[col][front], s=16,
+                        cmap="inferno_r", vmin=0.0, vmax=1.0)
+        ax.set_aspect("equal")
+        ax.set_title(f"{label}: damage on the front face at t = "
+                     f"{curves[label]['final_time'] * 1e3:.2f} ms", fontsize=9)
+        fig.colorbar(sc, ax=ax, label="damage")
+    save_figure(fig, out / "damage.png")
+
+
 #: CLI validation name -> function(resolution, out, nprocs, progress) -> rows
 VALIDATIONS: dict[str, Callable[..., list[Row]]] = {
     "patch-test": validate_patch_test,
@@ -303,5 +641,8 @@ VALIDATIONS: dict[str, Callable[..., list[Row]]] = {
     "oscillating-plate": validate_oscillating_plate,
     "rings": validate_rings,
     "parallel-restart": validate_parallel_restart,
+    "tension": validate_tension,
+    "fragments": validate_fragments,
+    "three-point-bending": validate_three_point_bending,
 }
 
