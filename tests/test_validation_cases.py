@@ -15,12 +15,12 @@ from icecspm.validate import VALIDATIONS
 pytestmark = pytest.mark.lammps
 
 
-def _check(name, tmp_path, known_failures=None):
+def _check(name, tmp_path, known_failures=None, nprocs=1):
     """All rows must pass, except those named in ``known_failures`` ({quantity substring:
     reason}); those must still fail (strict: a known failure that starts passing is an error,
     so the mark gets removed) and the test then reports xfail with the reason."""
     known_failures = known_failures or {}
-    rows = VALIDATIONS[name](resolution="quick", out=tmp_path, nprocs=1, progress=None)
+    rows = VALIDATIONS[name](resolution="quick", out=tmp_path, nprocs=nprocs, progress=None)
     assert rows
 
     def known(row):
@@ -63,3 +63,25 @@ def test_oscillating_plate(plugin, tmp_path):
 @pytest.mark.slow
 def test_rings(plugin, tmp_path):
     _check("rings", tmp_path)
+
+
+@pytest.mark.slow
+def test_tension(plugin, tmp_path):
+    # Known deficiency, measured (quick, cspm2): the bonds of pair_style cspm/solid stretch
+    # 2.26 x the nominal strain in an odd-even column pattern that the stress does not see
+    # (gauge stress uniform to +-0.7%), so the stretch rule (s_c = 2 sigma_t/E) cuts bonds at
+    # 2.03 MPa in uniaxial tension; the Drucker-Prager onset alone (stretch 1) gives 2.34 MPa.
+    _check("tension", tmp_path, known_failures={
+        "uniaxial tension: gauge-mean stress at failure [Pa], style defaults":
+            "uniaxial tension fails early through the bond-stretch rule: pair stretch 2.3 x "
+            "the nominal strain (odd-even column mode), not the Drucker-Prager onset"})
+
+
+def test_fragments(plugin, tmp_path):
+    _check("fragments", tmp_path)
+
+
+@pytest.mark.slow
+def test_three_point_bending(plugin, tmp_path):
+    # three runs of the 47x5x5 beam (two speeds, and LAMMPS peri/pmb): 2 ranks
+    _check("three-point-bending", tmp_path, nprocs=2)
