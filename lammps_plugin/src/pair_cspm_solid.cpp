@@ -111,7 +111,7 @@ void PairCSPMSolid::settings(int narg, char **arg)
   xsph_eps = 0.5;
   stress_state = dimension == 3 ? StressState::THREE_D : StressState::PLANE_STRAIN;
   plane_keyword_given = false;
-  correction = Correction::CSPM2;    // second order: thin plates bend right (docs)
+  correction = Correction::CSPM;    // first order (paper); cspm2 bends better but has hourglass modes (docs)
   eig_floor = 0.1;
   reinit_every = 0;
   reinit_method = DensityReinit::NONE;

@@ -2,11 +2,11 @@
 // icecspm: pair_style cspm/solid -- CSPM-corrected solid SPH (paper Eqs. 11-20).
 //
 // Per step (full neighbour list, every per-particle sum local, no reverse communication):
-//  pass 1: the corrected velocity gradient L_i, either first order (correction cspm: the
-//          paper's Eqs. 18-20, full matrix A_i with a regularised inverse, L_i = B_i A_i^{-1}) or
-//          second order (correction cspm2, the default: quadratic least-squares weights g_ij,
-//          exact for quadratic fields, cspm_quadratic.h -- first order makes thin plates too
-//          soft), the density rate
+//  pass 1: the corrected velocity gradient L_i, either first order (correction cspm, the
+//          default: the paper's Eqs. 18-20, full matrix A_i with a regularised inverse,
+//          L_i = B_i A_i^{-1}) or second order (correction cspm2: quadratic least-squares
+//          weights g_ij, exact for quadratic fields, cspm_quadratic.h -- thin plates bend right,
+//          but odd-even hourglass modes go unseen in tension), the density rate
 //          drho_i/dt = -rho_i tr(L_i) (continuity, Eq. 12), the Jaumann deviatoric stress rate
 //          (Hooke) and the XSPH velocity; then rho and s are advanced by dt (leapfrog: L uses
 //          the half-step velocity vest = v^{n+1/2} set by fix cspm/solid);
@@ -95,7 +95,7 @@ class PairCSPMSolid : public LAMMPS_NS::Pair {
   double xsph_eps = 0.5;
   StressState stress_state = StressState::THREE_D;
   bool plane_keyword_given = false;
-  Correction correction = Correction::CSPM2;
+  Correction correction = Correction::CSPM;
   double eig_floor = 0.1;
   int reinit_every = 0;
   DensityReinit reinit_method = DensityReinit::NONE;
