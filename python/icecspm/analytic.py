@@ -181,7 +181,7 @@ def stable_dt(
     phimax: float = 0.0,
     cfl: float = 0.25,
 ) -> float:
-    """Stable time step as ``fix cspm/solid`` estimates it (docs/dev/style-syntax.md):
+    """Stable time step as ``fix cspm/solid`` estimates it (docs/fix_cspm_solid.rst):
 
     C h / (c_p + |v| + 0.6 (alpha c0 + beta max|phi|)), C = ``cfl`` (default 0.25).
     """
