@@ -52,9 +52,9 @@ def test_bar_wave(plugin, tmp_path):
 
 @pytest.mark.slow
 def test_oscillating_plate(plugin, tmp_path):
-    # Known deficiency, measured (docs/pair_cspm_solid.rst, "Restrictions"): the period is too
-    # long, 0.280 s at 5 particles through the thickness (quick) and 0.269 s at 10 (paper)
-    # against 0.2540 s, with the second-order correction; first order gave 0.337 / 0.283 s.
+    # Known deficiency, measured (docs/pair_cspm_solid.rst, "Known limitations"): the period is
+    # too long, 0.337 s at 5 particles through the thickness (quick) and 0.283 s at 10 (paper)
+    # against 0.2540 s with the default first-order correction (cspm2: 0.280 / 0.269 s).
     _check("oscillating-plate", tmp_path, known_failures={
         "period": "plate period above the 3% target: bending of the thin plate and its clamp "
                   "is too soft at 5-10 particles through the thickness (open problem)"})
@@ -67,14 +67,7 @@ def test_rings(plugin, tmp_path):
 
 @pytest.mark.slow
 def test_tension(plugin, tmp_path):
-    # Known deficiency, measured (quick, cspm2): the bonds of pair_style cspm/solid stretch
-    # 2.26 x the nominal strain in an odd-even column pattern that the stress does not see
-    # (gauge stress uniform to +-0.7%), so the stretch rule (s_c = 2 sigma_t/E) cuts bonds at
-    # 2.03 MPa in uniaxial tension; the Drucker-Prager onset alone (stretch 1) gives 2.34 MPa.
-    _check("tension", tmp_path, known_failures={
-        "uniaxial tension: gauge-mean stress at failure [Pa], style defaults":
-            "uniaxial tension fails early through the bond-stretch rule: pair stretch 2.3 x "
-            "the nominal strain (odd-even column mode), not the Drucker-Prager onset"})
+    _check("tension", tmp_path)
 
 
 def test_fragments(plugin, tmp_path):

@@ -25,6 +25,7 @@ import numpy as np
 from . import analytic
 from .deck import FIX_ID, ParticleSet, dump_columns, fmt, write_data_file
 from .errors import IcecspmError
+from .restart import add_restart_lines
 
 __all__ = [
     "RESOLUTIONS",
@@ -160,6 +161,7 @@ class CaseBase:
         run_dir = Path(run_dir)
         run_dir.mkdir(parents=True, exist_ok=True)
         files = self.write_inputs(run_dir)
+        files.write_text(add_restart_lines(files.read_text()))  # restart files (restart.py)
         (run_dir / "case.json").write_text(json.dumps(self.to_dict(), indent=2, default=float) + "\n")
         return files
 
@@ -186,7 +188,9 @@ class SolidCase(CaseBase):
     as_frame: str = param("principal", SRC_STYLE + "; physics.md §3.5",
                           choices=("principal", "component"))
     xsph: float = param(0.5, SRC_STYLE + " (Monaghan 1989 value)", lo=0.0, hi=1.0)
-    correction: str = param("cspm", SRC_STYLE, choices=("cspm", "none"))
+    correction: str = param("cspm", SRC_STYLE + ": the paper's first order (cspm2 bends thin "
+                            "plates better but lets odd-even modes through in tension; "
+                            "docs/pair_cspm_solid.rst)", choices=("cspm", "cspm2", "none"))
     form: str = param("symmetric", SRC_STYLE + "; physics.md §2.4(b)",
                       choices=("symmetric", "difference"))
     plane: str = param("strain", SRC_STYLE + "; physics.md §3.3", choices=("strain", "stress"))
