@@ -458,8 +458,11 @@ def validate_fragments(resolution: str = "quick", out="runs/validate", nprocs: i
     for ax, label in zip(axes, frames):
         fr = frames[label]
         lab = fr["c_frag"]
-        ax.scatter(fr["x"], fr["y"], c=np.where(lab > 0, lab % 7 + 1, 0), cmap="tab10", s=10,
-                   vmin=0, vmax=9)
+        dead = lab <= 0
+        ax.scatter(fr["x"][dead], fr["y"][dead], c="0.75", s=10)
+        _, idx = np.unique(lab[~dead], return_inverse=True)
+        ax.scatter(fr["x"][~dead], fr["y"][~dead], c=idx % 10, cmap="tab10", s=10, vmin=0,
+                   vmax=9)
         ax.set_aspect("equal")
         ax.set_title(f"{label}: fragments {details[label]['fragment_sizes']}, "
                      f"{details[label]['damaged_atoms']} damaged (grey)", fontsize=9)
