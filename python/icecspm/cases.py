@@ -1451,9 +1451,13 @@ class ThreePointBending(DamageCase):
             "variable ysr equal xcm(supr,y)",
             "variable t equal time",
         ]
-        stop = (f"variable stop equal \"(v_dind>{fmt(d_stop)}) || ((v_dind>"
+        # stop at the latest at d_stop, or once the load, averaged over 10 samples (the
+        # contact chatter), has dropped below 20% of the sigma_t load after half the expected
+        # failure deflection: the beam is broken
+        stop = [f"fix pav all ave/time {e} 10 {10 * e} v_P",
+                f"variable stop equal \"(v_dind>{fmt(d_stop)}) || ((v_dind>"
                 f"{fmt(0.5 * self.failure_load() / self.stiffness_timoshenko())}) && "
-                f"(v_P<{fmt(0.2 * self.failure_load())}))\"")
+                f"(f_pav<{fmt(0.2 * self.failure_load())}))\""]
         return lines, stop, e
 
     def body(self, ps):
@@ -1476,8 +1480,8 @@ class ThreePointBending(DamageCase):
                "compute bonds all reduce sum c_s[6]",
                f"fix hist all ave/time {e} 1 {e} v_t v_dind v_P v_Psl v_Psr v_ym v_ysl v_ysr "
                "c_dmax c_ndead c_bonds file history.dat format ' %.12g'",
-               stop,
-               f"fix halt all halt {e} v_stop > 0.5 error continue"]
+               *stop,
+               f"fix halt all halt {10 * e} v_stop > 0.5 error continue"]
             + self.thermo(max(1, self.total_steps // 50), " v_dind v_P c_ndead")
             + [f"dump d all custom {self._dump_every()} dump.beam id x y z c_s[1] c_s[3] "
                "c_s[4] c_s[6]",
@@ -1515,8 +1519,8 @@ class ThreePointBending(DamageCase):
                "compute ndead all reduce sum v_cut",
                f"fix hist all ave/time {e} 1 {e} v_t v_dind v_P v_Psl v_Psr v_ym v_ysl v_ysr "
                "c_dmax c_ndead file history.dat format ' %.12g'",
-               stop,
-               f"fix halt all halt {e} v_stop > 0.5 error continue",
+               *stop,
+               f"fix halt all halt {10 * e} v_stop > 0.5 error continue",
                "thermo_style custom step time v_dind v_P c_dmax c_ndead",
                "thermo_modify norm no format float %.10g",
                f"thermo {max(1, self.total_steps // 50)}",
