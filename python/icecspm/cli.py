@@ -85,15 +85,26 @@ def build_parser() -> argparse.ArgumentParser:
         "run's record (run.json, run.md, PNG plots; see 'icecspm report') is written next to "
         "them.",
     )
-    r.add_argument("case", metavar="CASE",
+    r.add_argument("case", metavar="CASE", nargs="?", default=None,
                    help="case name (" + ", ".join(CASES) + ") or a TOML case file "
-                   "(case = \"NAME\" plus field overrides, e.g. inputs/toml/bar-wave.toml)")
+                   "(case = \"NAME\" plus field overrides, e.g. inputs/toml/bar-wave.toml); "
+                   "not with --restart")
     r.add_argument("--resolution", choices=RESOLUTIONS, default=None,
                    help="quick or paper resolution defaults (default: the TOML file's "
                    "resolution, else quick)")
     r.add_argument("--out", metavar="DIR", type=Path, default=None,
                    help="run directory (default: runs/CASE, or runs/STEM for a TOML file)")
     r.add_argument("--np", type=_np, default=1, metavar="N", help="MPI ranks (default 1)")
+    r.add_argument("--inprocess", action="store_true",
+                   help="run LAMMPS inside this Python process through the lammps module "
+                   "instead of the lmp executable (serial: not with --np > 1); same run "
+                   "directory, progress and errors")
+    r.add_argument("--restart", metavar="RUN_DIR", type=Path, default=None,
+                   help="continue the run in RUN_DIR from its newest restart file (every deck "
+                   "writes restart.a.lmp/restart.b.lmp a few times per run): renders "
+                   "RUN_DIR/in.restart.lmp, runs the remaining steps and appends to the log, "
+                   "history files and dumps; give no CASE, --set, --resolution, --out or "
+                   "--render-only with it")
     r.add_argument("--set", dest="overrides", action="append", default=[], metavar="KEY=VALUE",
                    help="override a case parameter (repeatable, applied after a TOML file's "
                    "values); unknown keys and values out of range are rejected. Parameters "
@@ -172,6 +183,14 @@ def _cmd_run(args) -> int:
     from .cases import make_case
     from .run import run_case
 
+    if args.inprocess and args.np > 1:
+        raise IcecspmError(f"--inprocess runs LAMMPS serially in this Python process; it "
+                           f"cannot use --np {args.np} (leave out --inprocess to run "
+                           "mpiexec -n N lmp)")
+    if args.restart is not None:
+        return _cmd_continue(args)
+    if args.case is None:
+        raise IcecspmError("run: give a CASE (a case name or a TOML file) or --restart RUN_DIR")
     if is_case_file(args.case):
         case = load_case_file(args.case, args.resolution, args.overrides)
         out = args.out or Path("runs") / Path(args.case).stem
@@ -182,8 +201,34 @@ def _cmd_run(args) -> int:
         deck = case.render_deck(out)
         print(f"rendered {deck}")
         return 0
-    res = run_case(case, out, nprocs=args.np, progress=None if args.quiet else sys.stderr)
+    res = run_case(case, out, nprocs=args.np, progress=None if args.quiet else sys.stderr,
+                   inprocess=args.inprocess)
     print(f"{case.NAME}: {res.last_step} steps in {res.wall_seconds:.1f} s; run directory {out}")
+    if not args.no_report:
+        from .runreport import report_run
+
+        rec = report_run(out)
+        _print_rows(rec)
+    return 0
+
+
+def _cmd_continue(args) -> int:
+    from .restart import continue_run
+
+    extra = [name for name, given in (("CASE", args.case is not None),
+                                      ("--set", bool(args.overrides)),
+                                      ("--resolution", args.resolution is not None),
+                                      ("--out", args.out is not None),
+                                      ("--render-only", args.render_only)) if given]
+    if extra:
+        raise IcecspmError(f"--restart continues RUN_DIR as it was rendered: "
+                           f"{', '.join(extra)} cannot be given with it")
+    out = args.restart
+    res = continue_run(out, nprocs=args.np, progress=None if args.quiet else sys.stderr,
+                       inprocess=args.inprocess)
+    name, step = res.continued_from
+    print(f"continued from {name} at step {step}: now at step {res.last_step} after "
+          f"{res.wall_seconds:.1f} s; run directory {out}")
     if not args.no_report:
         from .runreport import report_run
 

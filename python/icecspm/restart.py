@@ -1,0 +1,447 @@
+# SPDX-License-Identifier: GPL-2.0-only
+"""Restart files of a run and the continuation of an interrupted run.
+
+Every deck that ``case.render_deck`` writes saves restart files a few times per run
+(:func:`add_restart_lines`: ``restart K restart.a.lmp restart.b.lmp`` before each ``run``, K =
+ceil(steps / 4); LAMMPS toggles between the two files, so the last two are kept).
+
+:func:`continue_run` (``icecspm run --restart RUN_DIR``) continues a run from the newer of
+them: it reads the step of each file (``lmp -r2info``), renders ``in.restart.lmp`` from the
+run directory's ``in.lmp`` (:func:`continuation_deck`) and runs it up to the deck's last
+step.  The continuation deck
+
+* starts with ``log log.lammps append`` (the log of the run goes on in the same file);
+* replaces ``read_data`` by ``read_restart FILE`` and drops what the restart file restores
+  (``dimension``, ``boundary``, ``atom_style``, velocities, masses, per-atom ``set`` and, when
+  the file holds them, ``pair_style``/``pair_coeff``: fix cspm/solid's page);
+* re-issues every other command with the same IDs: ``neighbor``/``neigh_modify`` (not in
+  restart files), the ``fix cspm/solid`` (it gets its stress, rho_prev, damage and bonds
+  back from the file because the ID is the same), the other fixes (``fix store/state`` and
+  ``fix move`` restore their state the same way), computes, variables, regions, thermo and
+  dumps;
+* appends to the history files (``fix ave/time ... append FILE``) and dumps
+  (``dump_modify ID append yes``), and runs ``run N upto``.
+
+Before the continuation the history files and text dumps are cut back to the restart step
+(rows and frames written after it by the interrupted run are dropped); after it, the
+repeated header and the row/frame of the restart step written again by the continuation are
+removed, so the files read as if the run had never stopped.  With the same neighbour
+settings and processor layout the continued run reproduces the uninterrupted one
+(docs/fix_cspm_solid.rst, "Start of a run"); with another rank count, to round-off.
+
+Only decks with one ``run`` command can be continued (not the two-part decks of the
+parallel-restart and fragments validations, which write their own restart file).
+"""
+
+from __future__ import annotations
+
+import math
+import os
+import re
+import shlex
+import subprocess
+import sys
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import TextIO
+
+from . import env
+from .errors import IcecspmError
+
+__all__ = ["RESTART_FILES", "RESTARTS_PER_RUN", "CONTINUATION_DECK", "restart_interval",
+           "add_restart_lines", "restart_files", "restart_step", "latest_restart",
+           "Continuation", "continuation_deck", "clean_history", "clean_dump", "continue_run"]
+
+#: the two files LAMMPS toggles between (``restart K a b``): the last two restarts are kept
+RESTART_FILES = ("restart.a.lmp", "restart.b.lmp")
+#: restart files written over one ``run N`` (every ceil(N / RESTARTS_PER_RUN) steps)
+RESTARTS_PER_RUN = 4
+#: name of the continuation deck in the run directory
+CONTINUATION_DECK = "in.restart.lmp"
+
+_RUN = re.compile(r"^\s*run\s+(\d+)\b")
+
+
+# ---------------------------------------------------------------- rendering
+def restart_interval(nsteps: int) -> int:
+    """Steps between restart files of a ``run nsteps``: RESTARTS_PER_RUN files per run."""
+    return max(1, math.ceil(int(nsteps) / RESTARTS_PER_RUN))
+
+
+def _words(line: str) -> list[str]:
+    """Words of a LAMMPS command line without its comment (quotes kept together)."""
+    try:
+        return shlex.split(line, comments=True, posix=True)
+    except ValueError:  # unbalanced quotes: LAMMPS would complain, we just split
+        return line.split("#", 1)[0].split()
+
+
+def _join(words: list[str]) -> str:
+    """A command line from words, quoting only those that need it."""
+    out = []
+    for w in words:
+        if w and not any(ch in w for ch in " \t#'\""):
+            out.append(w)
+        elif '"' not in w:
+            out.append(f'"{w}"')
+        else:
+            out.append(f"'{w}'")
+    return " ".join(out)
+
+
+def add_restart_lines(text: str) -> str:
+    """Deck ``text`` with ``restart K restart.a.lmp restart.b.lmp`` before each ``run N``
+    (N > 0), K = :func:`restart_interval` (N); unchanged if it has a ``restart`` already."""
+    lines = text.splitlines()
+    if any(_words(ln)[:1] == ["restart"] for ln in lines):
+        return text
+    out = []
+    for ln in lines:
+        m = _RUN.match(ln)
+        if m and int(m.group(1)) > 0:
+            k = restart_interval(int(m.group(1)))
+            out += [f"# restart files every {k} steps, the last two kept: "
+                    "'icecspm run --restart .' continues from the newer",
+                    f"restart {k} {RESTART_FILES[0]} {RESTART_FILES[1]}"]
+        out.append(ln)
+    return "\n".join(out) + ("\n" if text.endswith("\n") else "")
+
+
+# ---------------------------------------------------------------- restart files
+def _logical_lines(text: str) -> list[str]:
+    """Deck lines with ``&`` continuations joined (as LAMMPS reads them)."""
+    out, buf = [], ""
+    for raw in text.splitlines():
+        line = buf + raw
+        if line.rstrip().endswith("&"):
+            buf = line.rstrip()[:-1] + " "
+            continue
+        buf = ""
+        out.append(line)
+    if buf:
+        out.append(buf)
+    return out
+
+
+def restart_files(deck_text: str, run_dir) -> list[Path]:
+    """The files the deck's ``restart`` command writes (those that exist): both toggle files,
+    or every match of a ``*`` name."""
+    run_dir = Path(run_dir)
+    found: list[Path] = []
+    for ln in _logical_lines(deck_text):
+        w = _words(ln)
+        if w[:1] != ["restart"] or len(w) < 3 or w[1] == "0":
+            continue
+        names = [n for n in w[2:4] if n not in ("fileper", "nfile")]
+        if len(names) == 2 and "*" not in names[1]:
+            found += [run_dir / n for n in names]
+        elif "*" in names[0]:
+            if "%" in names[0]:
+                raise IcecspmError(f"restart {names[0]}: per-processor restart files are not "
+                                   "supported by the continuation")
+            found += sorted(run_dir.glob(names[0]))
+        else:
+            found.append(run_dir / names[0])
+    seen, out = set(), []
+    for p in found:
+        if p not in seen and p.is_file():
+            seen.add(p)
+            out.append(p)
+    return out
+
+
+@dataclass(frozen=True)
+class RestartInfo:
+    path: Path
+    step: int
+    pair_restored: bool
+
+
+def restart_step(path) -> RestartInfo:
+    """Timestep of a restart file (``lmp -r2info``) and whether it restores the pair style;
+    IcecspmError if LAMMPS cannot read it (e.g. written only partly when the run stopped)."""
+    path = Path(path).resolve()
+    try:
+        r = subprocess.run([str(env.lmp_executable()), "-log", "none", "-r2info", path.name],
+                           cwd=path.parent, capture_output=True, text=True, timeout=600,
+                           stdin=subprocess.DEVNULL,
+                           env={**os.environ, "OMP_NUM_THREADS": "1"})
+    except subprocess.TimeoutExpired:
+        raise IcecspmError(f"{path}: lmp -r2info did not finish in 600 s") from None
+    m = re.search(r"Current timestep number\s*=\s*(\d+)", r.stdout)
+    if r.returncode != 0 or m is None:
+        err = next((ln.strip() for ln in r.stdout.splitlines() if ln.startswith("ERROR")),
+                   f"lmp -r2info exited with status {r.returncode}")
+        raise IcecspmError(f"{path}: not a readable restart file: {err}")
+    return RestartInfo(path, int(m.group(1)), "restoring pair style" in r.stdout)
+
+
+def latest_restart(deck_text: str, run_dir, progress: TextIO | None = None) -> RestartInfo:
+    """The readable restart file of the deck with the highest step."""
+    files = restart_files(deck_text, run_dir)
+    if not files:
+        raise IcecspmError(f"{run_dir}: no restart file (the deck writes none, or the run "
+                           "stopped before its first one)")
+    infos, bad = [], []
+    for p in files:
+        try:
+            infos.append(restart_step(p))
+        except IcecspmError as exc:
+            bad.append(str(exc))
+            if progress is not None:
+                progress.write(f"skipped: {exc}\n")
+    if not infos:
+        raise IcecspmError(f"{run_dir}: no readable restart file: " + "; ".join(bad))
+    return max(infos, key=lambda i: (i.step, i.path.stat().st_mtime))
+
+
+# ---------------------------------------------------------------- continuation deck
+#: dropped before the read: the restart file sets them
+_BEFORE_READ_DROP = {"dimension", "boundary", "atom_style"}
+#: dropped after the read: state the restart file holds (atoms, velocities, masses)
+_AFTER_READ_DROP = {"velocity", "set", "mass", "create_atoms", "delete_atoms",
+                    "displace_atoms", "read_dump", "log"}
+_PAIR = {"pair_style", "pair_coeff", "pair_modify"}
+_UNSUPPORTED = {"clear", "write_restart", "read_restart", "minimize", "jump", "label", "next",
+                "include", "reset_timestep", "rerun", "run_style"}
+#: fixes whose output file is continued with ``append`` (ave/time files are also cleaned)
+_FILE_FIXES = {"ave/time", "ave/chunk", "ave/histo", "ave/histo/weight", "ave/correlate",
+               "ave/correlate/long", "print"}
+
+
+@dataclass
+class Continuation:
+    """A rendered continuation deck and what it appends to."""
+
+    text: str
+    restart: Path
+    step: int
+    target_step: int
+    histories: list[str] = field(default_factory=list)
+    dumps: list[str] = field(default_factory=list)
+    appended: list[str] = field(default_factory=list)
+
+
+def continuation_deck(deck_text: str, restart: RestartInfo, log_name: str = "log.lammps",
+                      deck_name: str = "in.lmp") -> Continuation:
+    """The continuation of ``deck_text`` from ``restart`` (see the module docstring)."""
+    lines = _logical_lines(deck_text)
+    cmds = [(_words(ln), ln) for ln in lines]
+    used = [w[0] for w, _ in cmds if w]
+    bad = sorted({c for c in used if c in _UNSUPPORTED})
+    if bad:
+        raise IcecspmError(f"{deck_name} cannot be continued from a restart file: it uses "
+                           f"{', '.join(bad)} (only decks with a single run are supported)")
+    nrun = used.count("run")
+    if nrun != 1:
+        raise IcecspmError(f"{deck_name} cannot be continued from a restart file: it has "
+                           f"{nrun} run commands (only decks with a single run are supported)")
+    reads = [c for c in used if c in ("read_data", "create_box")]
+    if not reads:
+        raise IcecspmError(f"{deck_name}: no read_data/create_box, nothing to replace by "
+                           "read_restart")
+    rname = restart.path.name
+    out = [f"# icecspm continuation of {deck_name} from {rname} (step {restart.step}), "
+           "rendered by icecspm.restart",
+           "# the restart file holds the atoms, groups, time step and pair settings; fixes "
+           "(same IDs), computes, dumps, neighbor and thermo settings are given again",
+           f"log {log_name} append"]
+    cont = Continuation(text="", restart=restart.path, step=restart.step, target_step=0)
+    read_done = False
+    for w, ln in cmds:
+        if not w:
+            if ln.strip().startswith("#"):
+                out.append(ln)
+            continue
+        c = w[0]
+        if not read_done:
+            if c in _BEFORE_READ_DROP:
+                continue
+            if c in ("read_data", "create_box"):
+                out.append(f"read_restart {rname}")
+                read_done = True
+                continue
+            out.append(ln)
+            continue
+        if c in _AFTER_READ_DROP or c in ("read_data", "create_box"):
+            continue
+        if c in _PAIR and restart.pair_restored:
+            continue
+        if c == "fix" and len(w) >= 4 and w[3] in _FILE_FIXES:
+            w = list(w)
+            for k in range(4, len(w) - 1):
+                if w[k] in ("file", "append"):
+                    w[k] = "append"
+                    cont.appended.append(w[k + 1])
+                    if w[3] == "ave/time":
+                        cont.histories.append(w[k + 1])
+            out.append(_join(w))
+            continue
+        if c == "dump" and len(w) >= 6:
+            out.append(ln)
+            name = w[5]
+            if "*" not in name and "%" not in name:
+                out.append(f"dump_modify {w[1]} append yes")
+                cont.appended.append(name)
+                cont.dumps.append(name)
+            continue
+        if c == "restart" and len(w) >= 4 and w[2:4] == [RESTART_FILES[0], RESTART_FILES[1]]:
+            # the first restart of the continuation overwrites the older file
+            newer = rname
+            older = RESTART_FILES[1] if newer == RESTART_FILES[0] else RESTART_FILES[0]
+            out.append(f"restart {w[1]} {older} {newer}" if newer in RESTART_FILES else ln)
+            continue
+        if c == "run":
+            n = int(w[1])
+            cont.target_step = n
+            rest = w[2:]
+            if "upto" not in rest:
+                rest = ["upto"] + rest
+            out.append(" ".join(["run", str(n)] + rest))
+            continue
+        out.append(ln)
+    if cont.target_step <= restart.step:
+        raise IcecspmError(f"the newest restart file ({rname}, step {restart.step}) is at or "
+                           f"after the deck's last step {cont.target_step}: nothing to continue")
+    cont.text = "\n".join(out) + "\n"
+    return cont
+
+
+# ---------------------------------------------------------------- output files
+def _rewrite(path: Path, lines: list[str]) -> None:
+    tmp = path.with_name(path.name + ".tmp")
+    with open(tmp, "w") as fh:
+        fh.writelines(lines)
+    os.replace(tmp, path)
+
+
+def _step(text: str) -> int | None:
+    try:
+        return int(text.split()[0])
+    except (ValueError, IndexError):
+        try:
+            return int(float(text.split()[0]))
+        except (ValueError, IndexError):
+            return None
+
+
+def clean_history(path, upto: int | None = None) -> int:
+    """Keep the first header and the rows of a ``fix ave/time`` file whose steps increase and
+    are <= ``upto``; drop repeated headers and an unfinished last line.  Returns the rows
+    kept (``mode vector`` blocks count as one)."""
+    path = Path(path)
+    if not path.is_file():
+        return 0
+    with open(path, errors="replace") as fh:
+        lines = fh.readlines()
+    if lines and not lines[-1].endswith("\n"):
+        lines.pop()
+    header: list[str] = []
+    k = 0
+    while k < len(lines) and lines[k].startswith("#"):
+        header.append(lines[k])
+        k += 1
+    vector = any("Number-of-rows" in h for h in header)
+    out, last, kept = list(header), None, 0
+    while k < len(lines):
+        ln = lines[k]
+        k += 1
+        if ln.startswith("#") or not ln.strip():
+            continue
+        step = _step(ln)
+        block = [ln]
+        if vector:
+            w = ln.split()
+            nrows = int(w[1]) if len(w) > 1 and w[1].isdigit() else 0
+            block += lines[k:k + nrows]
+            k += nrows
+            if len(block) < nrows + 1:
+                break
+        if step is None or (last is not None and step <= last):
+            continue
+        if upto is not None and step > upto:
+            continue
+        out += block
+        last, kept = step, kept + 1
+    _rewrite(path, out)
+    return kept
+
+
+def clean_dump(path, upto: int | None = None) -> int:
+    """Keep the frames of a text dump (``ITEM: TIMESTEP`` format) whose steps increase and
+    are <= ``upto``.  Other files are left alone.  Returns the frames kept."""
+    path = Path(path)
+    if not path.is_file():
+        return 0
+    with open(path, errors="replace") as fh:
+        first = fh.readline()
+    if not first.startswith("ITEM: TIMESTEP"):
+        return 0
+    tmp = path.with_name(path.name + ".tmp")
+    kept, last, keep = 0, None, False
+    with open(path, errors="replace") as src, open(tmp, "w") as dst:
+        for ln in src:
+            if ln.startswith("ITEM: TIMESTEP"):
+                step_line = next(src, "")
+                step = _step(step_line)
+                keep = (step is not None and step_line.endswith("\n")
+                        and (last is None or step > last) and (upto is None or step <= upto))
+                if keep:
+                    dst.write(ln)
+                    dst.write(step_line)
+                    last, kept = step, kept + 1
+                continue
+            if keep:
+                dst.write(ln)
+    os.replace(tmp, path)
+    return kept
+
+
+def _clean(run_dir: Path, cont: Continuation, upto: int | None) -> None:
+    for name in cont.histories:
+        clean_history(run_dir / name, upto)
+    for name in cont.dumps:
+        clean_dump(run_dir / name, upto)
+
+
+# ---------------------------------------------------------------- continue
+def continue_run(run_dir, nprocs: int = 1, progress: TextIO | None = sys.stderr, *,
+                 inprocess: bool = False, restart_file=None, deck_name: str = "in.lmp",
+                 log_name: str = "log.lammps", timeout: float | None = None, **kw):
+    """Continue the run in ``run_dir`` from its newest restart file (or ``restart_file``)
+    to the last step of its deck; returns the :class:`~icecspm.run.RunResult`."""
+    from .run import run_deck
+    from .runreport import summarize_log
+
+    run_dir = Path(run_dir).resolve()
+    deck = run_dir / deck_name
+    if not deck.is_file():
+        raise IcecspmError(f"--restart: {run_dir} is not a run directory (no {deck_name})")
+    text = deck.read_text()
+    if restart_file is not None:
+        p = Path(restart_file)
+        info = restart_step(p if p.is_absolute() else run_dir / p)
+    else:
+        info = latest_restart(text, run_dir, progress)
+    cont = continuation_deck(text, info, log_name=log_name, deck_name=deck_name)
+    log = summarize_log(run_dir / log_name)
+    if log["error"] is None and log["last_step"] is not None and \
+            log["last_step"] >= cont.target_step:
+        raise IcecspmError(f"{run_dir}: the run already reached its last step "
+                           f"{cont.target_step} ({log_name}); nothing to continue")
+    cdeck = run_dir / CONTINUATION_DECK
+    cdeck.write_text(cont.text)
+    if progress is not None:
+        progress.write(f"continuing {run_dir} from {info.path.name} at step {info.step} "
+                       f"(of {cont.target_step}); appending to "
+                       f"{', '.join(cont.appended) or 'no output files'}\n")
+        progress.flush()
+    _clean(run_dir, cont, info.step)
+    try:
+        res = run_deck(cdeck, nprocs=nprocs, total_steps=cont.target_step, progress=progress,
+                       log_name=log_name, timeout=timeout, inprocess=inprocess, append=True,
+                       **kw)
+    finally:
+        _clean(run_dir, cont, None)
+    res.continued_from = (info.path.name, info.step)
+    return res
