@@ -11,11 +11,11 @@ from pathlib import Path
 
 import pytest
 
-from icecspm import paper
+from icecspm import analysis
 from icecspm.report import Row, compare_records, read_json, record_table, write_json
 
 ROOT = Path(__file__).resolve().parents[1]
-SHARED_REF = Path("/work/shared/data/paper_reference.json")
+SHARED_REF = ROOT.parent / "shared" / "data" / "paper_reference.json"
 
 
 def _script(name, *args):
@@ -23,31 +23,17 @@ def _script(name, *args):
                           capture_output=True, text=True, timeout=120)
 
 
-def test_paper_numbers_match_reference_data():
+def test_packaged_paper_reference_is_the_shared_file():
+    """The package reads the paper's numbers from its copy of shared/data/paper_reference.json
+    (analysis.paper_reference); the copy must not drift from the shared file."""
+    assert analysis.PAPER_REFERENCE.is_file()
+    ref = analysis.paper_reference()
+    assert ref["level_ice_results"]["analytic_breaking_length_printed_m"] == 3.93
+    assert ref["three_point_bending"]["experiment_flexural_strength_MPa"] == 2.50
     if not SHARED_REF.is_file():
         pytest.skip("shared paper_reference.json not available")
-    ref = json.loads(SHARED_REF.read_text())
-    t1 = ref["table1_level_ice"]
-    t = paper.TABLE1
-    assert (t.E, t.nu, t.rho_ice, t.rho_water) == (t1["E_Pa"], t1["nu"], t1["rho_ice"],
-                                                   t1["rho_water"])
-    assert (t.slope_angle_deg, t.slope_speed, t.ice_thickness, t.a_v) == (
-        t1["slope_angle_deg"], t1["slope_speed_m_s"], t1["ice_thickness_m"], t1["a_v"])
-    li = ref["level_ice_results"]
-    assert paper.LEVEL_ICE.breaking_length_analytic == li["analytic_breaking_length_printed_m"]
-    assert paper.LEVEL_ICE.breaking_length_sph_water == li["sph_breaking_length_sph_water_m"]
-    im = ref["immersion_puntigliano_1995"]
-    for obj, key in ((paper.IMMERSION_TEST, "test"), (paper.IMMERSION_PAPER_EF,
-                                                       "paper_elastic_foundation"),
-                     (paper.IMMERSION_PAPER_SPH_WATER, "paper_sph_water")):
-        r = im[key]
-        assert (obj.mean_resistance, obj.pt1, obj.pt2, obj.segment_ratio) == (
-            r["mean_resistance_N"], r["Pt1_N"], r["Pt2_N"], r["segment_ratio"])
-    tp = ref["three_point_bending"]
-    assert paper.THREE_POINT_BENDING.E == tp["E_Pa"]
-    assert paper.THREE_POINT_BENDING.strength_experiment == tp["experiment_flexural_strength_MPa"] * 1e6
-    assert dict(paper.THREE_POINT_BENDING.strength_sph) == {
-        k: v * 1e6 for k, v in tp["sph_flexural_strength_MPa"].items()}
+    assert json.loads(SHARED_REF.read_text()) == ref, (
+        "python/icecspm/data/paper_reference.json differs from shared/data: copy it over")
 
 
 def test_breaking_length_script():

@@ -104,7 +104,7 @@ def count_fragments(positions, link: float) -> tuple[int, np.ndarray]:
 
 # --------------------------------------------------------------------------- fracture
 __all__ += ["first_index", "moving_average", "fit_slope", "max_pair_stretch",
-            "fragment_sizes", "paper_reference"]
+            "fragment_sizes", "paper_reference", "PAPER_REFERENCE"]
 
 
 def first_index(mask) -> int | None:
@@ -164,27 +164,28 @@ def fragment_sizes(labels) -> list[int]:
 
 
 def paper_reference(path=None) -> dict:
-    """The paper's printed numbers, read at run time from shared/data/paper_reference.json.
+    """The paper's printed numbers, read at run time from the package's copy of
+    shared/data/paper_reference.json (``icecspm/data/paper_reference.json``; a test keeps it
+    equal to the shared file).
 
-    Search order: ``path``; $ICECSPM_PAPER_REFERENCE; ``shared/data/paper_reference.json``
-    in a parent folder of this package (the project layout: repo next to shared/).
+    Search order: ``path``; $ICECSPM_PAPER_REFERENCE; the package copy.
     """
     import json
     import os
 
-    candidates = []
     if path is not None:
-        candidates.append(Path(path))
-    if os.environ.get("ICECSPM_PAPER_REFERENCE"):
-        candidates.append(Path(os.environ["ICECSPM_PAPER_REFERENCE"]))
-    here = Path(__file__).resolve()
-    candidates += [p / "shared" / "data" / "paper_reference.json" for p in here.parents]
-    for c in candidates:
-        if c.is_file():
-            try:
-                return json.loads(c.read_text())
-            except ValueError as exc:
-                raise IcecspmError(f"{c}: not valid JSON ({exc})") from None
-    raise IcecspmError("paper_reference.json not found (set ICECSPM_PAPER_REFERENCE or keep "
-                       "shared/data/ next to the repository); looked in: "
-                       + ", ".join(str(c) for c in candidates[:3]) + ", ...")
+        c = Path(path)
+    elif os.environ.get("ICECSPM_PAPER_REFERENCE"):
+        c = Path(os.environ["ICECSPM_PAPER_REFERENCE"])
+    else:
+        c = PAPER_REFERENCE
+    if not c.is_file():
+        raise IcecspmError(f"paper reference data not found: {c}")
+    try:
+        return json.loads(c.read_text())
+    except ValueError as exc:
+        raise IcecspmError(f"{c}: not valid JSON ({exc})") from None
+
+
+#: the copy of shared/data/paper_reference.json shipped in the package
+PAPER_REFERENCE = Path(__file__).resolve().parent / "data" / "paper_reference.json"
