@@ -30,14 +30,8 @@ RESERVED = ("case", "resolution")
 
 
 def _toml():
-    try:
-        import tomllib  # Python >= 3.11
-    except ModuleNotFoundError:  # pragma: no cover - depends on the interpreter
-        try:
-            import tomli as tomllib
-        except ModuleNotFoundError:
-            raise IcecspmError("TOML case files need Python >= 3.11 (tomllib) or the tomli "
-                               "package") from None
+    import tomllib  # Python >= 3.11 (pyproject: requires-python)
+
     return tomllib
 
 
