@@ -200,7 +200,7 @@ def latest_restart(deck_text: str, run_dir, progress: TextIO | None = None) -> R
 _BEFORE_READ_DROP = {"dimension", "boundary", "atom_style"}
 #: dropped after the read: state the restart file holds (atoms, velocities, masses)
 _AFTER_READ_DROP = {"velocity", "set", "mass", "create_atoms", "delete_atoms",
-                    "displace_atoms", "read_dump", "log"}
+                    "displace_atoms", "read_dump"}
 _PAIR = {"pair_style", "pair_coeff", "pair_modify"}
 _UNSUPPORTED = {"clear", "write_restart", "read_restart", "minimize", "jump", "label", "next",
                 "include", "reset_timestep", "rerun", "run_style"}
@@ -254,6 +254,8 @@ def continuation_deck(deck_text: str, restart: RestartInfo, log_name: str = "log
                 out.append(ln)
             continue
         c = w[0]
+        if c == "log":  # the continuation appends to the run's log (first line)
+            continue
         if not read_done:
             if c in _BEFORE_READ_DROP:
                 continue

@@ -421,6 +421,20 @@ def _run_inprocess(deck: Path, log_name: str, append: bool, mon: _Monitor,
 
 
 # ---------------------------------------------------------------- entry points
+def _remove_stale_restarts(deck: Path) -> None:
+    """A fresh run starts without the restart files an earlier run in the directory left:
+    ``icecspm run --restart`` must never continue this run from another run's state."""
+    from .restart import CONTINUATION_DECK, restart_files
+
+    try:
+        stale = restart_files(deck.read_text(), deck.parent)
+    except IcecspmError:
+        return
+    for p in stale + [deck.parent / CONTINUATION_DECK]:
+        if p.is_file() and p != deck:
+            p.unlink()
+
+
 def run_deck(
     deck,
     nprocs: int = 1,
@@ -453,6 +467,8 @@ def run_deck(
         raise IcecspmError(f"the in-process runner is serial: it cannot use {nprocs} MPI "
                            "ranks (run without in-process mode for mpiexec)")
     run_dir = deck.parent
+    if not append:
+        _remove_stale_restarts(deck)
     with open(run_dir / "screen.txt", "a" if append else "w") as screen:
         mon = _Monitor(screen, on_line, total_steps, progress, progress_interval)
         if inprocess:
