@@ -50,7 +50,8 @@ from .errors import IcecspmError
 
 __all__ = ["RESTART_FILES", "RESTARTS_PER_RUN", "CONTINUATION_DECK", "restart_interval",
            "add_restart_lines", "restart_files", "restart_step", "latest_restart",
-           "Continuation", "continuation_deck", "clean_history", "clean_dump", "continue_run"]
+           "RestartInfo", "Continuation", "continuation_deck", "clean_history", "clean_dump",
+           "continue_run"]
 
 #: the two files LAMMPS toggles between (``restart K a b``): the last two restarts are kept
 RESTART_FILES = ("restart.a.lmp", "restart.b.lmp")
@@ -422,7 +423,10 @@ def continue_run(run_dir, nprocs: int = 1, progress: TextIO | None = sys.stderr,
     text = deck.read_text()
     if restart_file is not None:
         p = Path(restart_file)
-        info = restart_step(p if p.is_absolute() else run_dir / p)
+        p = (p if p.is_absolute() else run_dir / p).resolve()
+        if p.parent != run_dir:
+            raise IcecspmError(f"restart file {p} is not in the run directory {run_dir}")
+        info = restart_step(p)
     else:
         info = latest_restart(text, run_dir, progress)
     cont = continuation_deck(text, info, log_name=log_name, deck_name=deck_name)
