@@ -71,7 +71,7 @@ def test_good_deck_runs():
         (PAIR + " artstress 0.3 4 lab", r"artstress frame must be principal or component"),
         (PAIR + " xsph 2", r"xsph eps must be in \[0, 1\]"),
         (PAIR + " plane strange", r"plane must be strain or stress"),
-        (PAIR + " correction mls", r"correction must be cspm or none"),
+        (PAIR + " correction mls", r"correction must be cspm, cspm2 or none, got mls"),
         (PAIR + " eigmin 0", r"eigmin must be in \(0, 1\]"),
         (PAIR + " reinit -5 shepard", r"reinit period N must be >= 0"),
         (PAIR + " reinit 20 average", r"reinit method must be shepard, mls or none"),
