@@ -394,6 +394,16 @@ def validate_tension(resolution: str = "quick", out="runs/validate", nprocs: int
                   else "artificial stress 0.3/4 on (informational)")
         rows.append(Row("tension", f"{what}: gauge-mean stress at failure [Pa], {config}",
                         value, ref, src, 0.03, resolution, kind=kind))
+        stretch = d.get("max_bond_stretch_over_nominal_strain")
+        if not kw and mode != "uniaxial-compression" and stretch is not None:
+            # in a homogeneous field no bond stretches more than the nominal strain; an
+            # odd-even (hourglass) column mode shows up here and not in the stress
+            rows.append(Row("tension", f"{mode}: largest bond stretch / nominal strain before "
+                            f"failure (odd-even mode; the stretch rule fires at "
+                            f"{case.critical_stretch / (case.rate * case.failure_time):.3g})",
+                            stretch["value"], 1.0, "homogeneous deformation: the largest "
+                            "stretch of an initial neighbour pair equals the nominal strain",
+                            0.03, resolution, kind="info"))
     ax.set_xlabel("loading modulus x strain [MPa]")
     ax.set_ylabel("gauge-mean stress [MPa]")
     ax.legend(fontsize=7)
