@@ -506,7 +506,11 @@ def _bending_curve(case, run_dir: Path) -> dict:
     sel = (Ps >= lo * Ps[k]) & (Ps <= hi * Ps[k]) & (np.arange(P.size) < k)
     slope = analysis.fit_slope(defl[sel], Ps[sel]) if sel.sum() >= 2 else None
     dmg_col = "c_dmax"
-    k_dmg = analysis.first_index(h[dmg_col] > 1e-6)  # peri's damage/atom has round-off
+    # t = 0 is intact by construction (peri's damage/atom reports 1 on a few atoms at step 0,
+    # before its bond family is complete); round-off threshold 1e-6
+    dmg = h[dmg_col] > 1e-6
+    dmg[0] = False
+    k_dmg = analysis.first_index(dmg)
     k_bond = analysis.first_index(h["c_bonds"] < h["c_bonds"][0]) if "c_bonds" in h else None
     firsts = [i for i in (k_dmg, k_bond) if i is not None]
     k_first = min(firsts) if firsts else None
