@@ -87,6 +87,11 @@ FixCSPMSolid::~FixCSPMSolid()
   extlist = nullptr;
 }
 
+double FixCSPMSolid::atom_mass(int i) const
+{
+  return atom->rmass_flag ? atom->rmass[i] : atom->mass[atom->type[i]];
+}
+
 int FixCSPMSolid::setmask()
 {
   return INITIAL_INTEGRATE | POST_INTEGRATE | FINAL_INTEGRATE;
@@ -141,11 +146,10 @@ void FixCSPMSolid::initial_integrate(int /*vflag*/)
   double **f = atom->f;
   double **vest = atom->vest;
   int *mask = atom->mask;
-  int *type = atom->type;
   const int nlocal = (igroup == atom->firstgroup) ? atom->nfirst : atom->nlocal;
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
-    const double m = atom->rmass_flag ? atom->rmass[i] : atom->mass[type[i]];
+    const double m = atom_mass(i);
     const double dtfm = dtf / m;
     for (int k = 0; k < 3; k++) {
       v[i][k] += dtfm * f[i][k];
@@ -174,11 +178,10 @@ void FixCSPMSolid::final_integrate()
   double **v = atom->v;
   double **f = atom->f;
   int *mask = atom->mask;
-  int *type = atom->type;
   const int nlocal = (igroup == atom->firstgroup) ? atom->nfirst : atom->nlocal;
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
-    const double m = atom->rmass_flag ? atom->rmass[i] : atom->mass[type[i]];
+    const double m = atom_mass(i);
     const double dtfm = dtf / m;
     for (int k = 0; k < 3; k++) v[i][k] += dtfm * f[i][k];
   }
@@ -238,7 +241,7 @@ void FixCSPMSolid::energies(double &strain, double &kinetic)
     int *type = atom->type;
     for (int i = 0; i < atom->nlocal; i++) {
       if (!pair->is_solid_type(type[i])) continue;
-      const double m = atom->rmass_flag ? atom->rmass[i] : atom->mass[type[i]];
+      const double m = atom_mass(i);
       const ElasticMaterial &mat = pair->material(type[i]);
       const double keep = 1.0 - damage_[i];
       double degraded[6];

@@ -99,6 +99,7 @@ class FixCSPMSolid : public LAMMPS_NS::Fix {
   double steps_integrated = 0.0;    // stored as double in the restart file
   PairCSPMSolid *pair = nullptr;
 
+  double atom_mass(int i) const;
   void set_partner_capacity(int capacity);
   void check_state(const char *where);
   void energies(double &strain, double &kinetic);

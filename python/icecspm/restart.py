@@ -47,6 +47,7 @@ from typing import TextIO
 
 from . import env
 from .errors import IcecspmError
+from .run import deck_commands
 
 __all__ = ["RESTART_FILES", "RESTARTS_PER_RUN", "CONTINUATION_DECK", "restart_interval",
            "add_restart_lines", "restart_files", "restart_step", "latest_restart",
@@ -109,27 +110,12 @@ def add_restart_lines(text: str) -> str:
 
 
 # ---------------------------------------------------------------- restart files
-def _logical_lines(text: str) -> list[str]:
-    """Deck lines with ``&`` continuations joined (as LAMMPS reads them)."""
-    out, buf = [], ""
-    for raw in text.splitlines():
-        line = buf + raw
-        if line.rstrip().endswith("&"):
-            buf = line.rstrip()[:-1] + " "
-            continue
-        buf = ""
-        out.append(line)
-    if buf:
-        out.append(buf)
-    return out
-
-
 def restart_files(deck_text: str, run_dir) -> list[Path]:
     """The files the deck's ``restart`` command writes (those that exist): both toggle files,
     or every match of a ``*`` name."""
     run_dir = Path(run_dir)
     found: list[Path] = []
-    for ln in _logical_lines(deck_text):
+    for ln in deck_commands(deck_text):
         w = _words(ln)
         if w[:1] != ["restart"] or len(w) < 3 or w[1] == "0":
             continue
@@ -226,7 +212,7 @@ class Continuation:
 def continuation_deck(deck_text: str, restart: RestartInfo, log_name: str = "log.lammps",
                       deck_name: str = "in.lmp") -> Continuation:
     """The continuation of ``deck_text`` from ``restart`` (see the module docstring)."""
-    lines = _logical_lines(deck_text)
+    lines = deck_commands(deck_text)
     cmds = [(_words(ln), ln) for ln in lines]
     used = [w[0] for w, _ in cmds if w]
     bad = sorted({c for c in used if c in _UNSUPPORTED})
