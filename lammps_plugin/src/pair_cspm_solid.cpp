@@ -34,7 +34,7 @@ constexpr int kForwardQuadratic = 3 * kMaxQuadraticTerms;    // cspm2 gradient r
 const char *const kStyle = "pair_style cspm/solid";
 constexpr int kArgSmoothingLength = 0;    // index of h among the pair_style arguments
 constexpr int kRestartInts = 11;
-constexpr int kRestartReals = 13;
+constexpr int kRestartReals = 14;
 }    // namespace
 
 PairCSPMSolid::PairCSPMSolid(LAMMPS *lmp) : Pair(lmp)
@@ -119,6 +119,7 @@ void PairCSPMSolid::settings(int narg, char **arg)
   damage_growth = DamageGrowth::INSTANT;
   bond_break = BondBreak::ANY;
   contact_scale = 1.0;
+  contact_friction = 0.0;
   stretch_given = 0.0;
   bool rankine = false;
   double sigma_t = 0.0, sigma_c = 0.0;
@@ -246,10 +247,18 @@ void PairCSPMSolid::settings(int narg, char **arg)
       if (!(contact_scale > 0.0) || contact_scale > 100.0)
         error->all(FLERR, iarg + 1, "{}: contact stiffness scale must be in (0, 100], got {}", kStyle, arg[iarg + 1]);
       iarg += 2;
+    } else if (keyword == "friction") {
+      need(iarg, 1, keyword);
+      contact_friction = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (!(contact_friction >= 0.0) || contact_friction > 10.0)
+        error->all(FLERR, iarg + 1, "{}: Coulomb friction coefficient must be in [0, 10], got {}", kStyle,
+                   arg[iarg + 1]);
+      iarg += 2;
     } else {
       error->all(FLERR, iarg,
                  "{}: unknown keyword {} (accepted: form, viscosity, artstress, xsph, plane, "
-                 "correction, eigmin, reinit, damage, rankine, growth, break, stretch, contact)", kStyle, keyword);
+                 "correction, eigmin, reinit, damage, rankine, growth, break, stretch, contact, friction)", kStyle,
+                 keyword);
     }
   }
   if (!damage_on && (rankine || damage_growth != DamageGrowth::INSTANT || bond_break != BondBreak::ANY ||
@@ -716,6 +725,7 @@ void PairCSPMSolid::pass_forces(bool advance)
   const double contact_range = particle_spacing;
   const double contact_area = domain->dimension == 2 ? 1.0 : particle_spacing;    // dx^(d-2)
   const double broken_damage = 1.0 - 1.0e-6;
+  const bool with_friction = contact_friction > 0.0;
 
   dt_stable_local = 1.0e300;
   for (int ii = 0; ii < inum; ii++) {
@@ -765,8 +775,25 @@ void PairCSPMSolid::pass_forces(bool advance)
           if (r < contact_range) {
             const double stiffness = contact_scale * contact_area * 0.5 *
                 (mat_i.youngs_modulus + materials[jtype].youngs_modulus);
-            const double magnitude = stiffness * (contact_range - r) / r;
-            for (int k = 0; k < 3; k++) contact[k] += magnitude * d[k];
+            const double normal_force = stiffness * (contact_range - r);
+            const double inv_r = 1.0 / r;
+            for (int k = 0; k < 3; k++) contact[k] += normal_force * inv_r * d[k];
+            if (with_friction) {
+              // Coulomb friction against the tangential sliding velocity, |F_t| <= mu |F_n|;
+              // below the slip limit a viscous stick force that at most halves the pair's
+              // relative tangential velocity in one step (stable at any stiffness)
+              double slip[3];
+              const double closing = dvdx * inv_r * inv_r;
+              for (int k = 0; k < 3; k++) slip[k] = (vest[i][k] - vest[j][k]) - closing * d[k];
+              const double slip_speed =
+                  std::sqrt(slip[0] * slip[0] + slip[1] * slip[1] + slip[2] * slip[2]);
+              if (slip_speed > 0.0) {
+                const double reduced_mass = mass_of[i] * mass_of[j] / (mass_of[i] + mass_of[j]);
+                const double stick = 0.5 * reduced_mass / update->dt * slip_speed;
+                const double tangential = std::fmin(contact_friction * normal_force, stick) / slip_speed;
+                for (int k = 0; k < 3; k++) contact[k] -= tangential * slip[k];
+              }
+            }
           }
           if (viscous && dvdx < 0.0) {
             const double phi = h * dvdx / (rsq + eta_sq);
@@ -1096,7 +1123,7 @@ void PairCSPMSolid::write_restart_settings(FILE *fp)
                                        artstress_exponent, xsph_eps, eig_floor, cfl_number,
                                        drucker_prager.tensile_strength,
                                        drucker_prager.compressive_strength, contact_scale,
-                                       stretch_given};
+                                       stretch_given, contact_friction};
   fwrite(ints, sizeof(int), kRestartInts, fp);
   fwrite(reals, sizeof(double), kRestartReals, fp);
 }
@@ -1133,6 +1160,7 @@ void PairCSPMSolid::read_restart_settings(FILE *fp)
   bond_break = static_cast<BondBreak>(ints[10]);
   contact_scale = reals[11];
   stretch_given = reals[12];
+  contact_friction = reals[13];
   if (damage_on) drucker_prager = DruckerPrager::fit(reals[9], reals[10], ints[8] != 0);
 }
 

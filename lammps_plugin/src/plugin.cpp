@@ -8,6 +8,8 @@
 #include "compute_cspm_atom.h"
 #include "compute_cspm_fragment_atom.h"
 #include "fix_cspm_solid.h"
+#include "fix_ice_damping.h"
+#include "fix_ice_foundation.h"
 #include "pair_cspm_solid.h"
 
 #include "lammps.h"
@@ -30,6 +32,16 @@ void *create_pair_cspm_solid(void *lmp)
 void *create_fix_cspm_solid(void *lmp, int narg, char **arg)
 {
   return new FixCSPMSolid(static_cast<LAMMPS_NS::LAMMPS *>(lmp), narg, arg);
+}
+
+void *create_fix_ice_foundation(void *lmp, int narg, char **arg)
+{
+  return new FixIceFoundation(static_cast<LAMMPS_NS::LAMMPS *>(lmp), narg, arg);
+}
+
+void *create_fix_ice_damping(void *lmp, int narg, char **arg)
+{
+  return new FixIceDamping(static_cast<LAMMPS_NS::LAMMPS *>(lmp), narg, arg);
 }
 
 void *create_compute_cspm_atom(void *lmp, int narg, char **arg)
@@ -72,6 +84,16 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
   plugin.name = "cspm/solid";
   plugin.info = "state and time integration of the CSPM solid (icecspm)";
   plugin.creator.v2 = &icecspm::create_fix_cspm_solid;
+  reg(&plugin, lmp);
+
+  plugin.name = "ice/foundation";
+  plugin.info = "buoyancy of floating ice with ventilation, paper Eqs. 22-23 (icecspm)";
+  plugin.creator.v2 = &icecspm::create_fix_ice_foundation;
+  reg(&plugin, lmp);
+
+  plugin.name = "ice/damping";
+  plugin.info = "absorbing zone: ramped velocity damping (icecspm)";
+  plugin.creator.v2 = &icecspm::create_fix_ice_damping;
   reg(&plugin, lmp);
 
   plugin.style = "compute";
