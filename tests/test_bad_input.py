@@ -135,3 +135,67 @@ def test_timestep_above_stable_estimate():
     # dt_stable = 0.25 * 0.012 / (2423 + 0.6 * 1907) = 8.41e-7 s
     expect_error(r"timestep 1e-06 s exceeds the stable estimate 8.41\d*e-07 s at step 0",
                  timestep="1e-6")
+
+
+def test_friction_range():
+    expect_error(r"Coulomb friction coefficient must be in \[0, 10\], got -0.1",
+                 pair=PAIR + " damage 2.4e6 4e6 friction -0.1")
+    run_deck(pair=PAIR + " damage 2.4e6 4e6 friction 0.1")
+
+
+FOUNDATION = "fix float all ice/foundation 0.0 1025 9.81 0.01"
+
+
+@pytest.mark.parametrize(
+    "fix, pattern",
+    [
+        ("fix float all ice/foundation 0.0 1025 9.81",
+         r"takes z_w rho_w g dx .* got 3 argument"),
+        ("fix float all ice/foundation inf 1025 9.81 0.01", r"Expected floating point parameter"),
+        ("fix float all ice/foundation 0 -1 9.81 0.01",
+         r"water density rho_w must be in \(0, 1e5\] kg/m\^3, got -1"),
+        ("fix float all ice/foundation 0 1025 0 0.01", r"gravity g must be in \(0, 1e3\]"),
+        ("fix float all ice/foundation 0 1025 9.81 -0.01", r"particle spacing dx must be > 0"),
+        (FOUNDATION + " ventilation 1.5 all", r"ventilation a_v must be in \[0, 1\], got 1.5"),
+        (FOUNDATION + " ventilation 1 nosuch", r"ventilation top-surface group nosuch does not"),
+        (FOUNDATION + " ventilation 1", r"missing argument"),
+        (FOUNDATION + " weight maybe", r"Expected boolean parameter"),
+        (FOUNDATION + " bogus 1", r"unknown keyword bogus \(accepted: ventilation, weight\)"),
+        ("fix sponge all ice/damping x 0 1", r"takes axis lo hi rate .* got 3 argument"),
+        ("fix sponge all ice/damping z 0 1 2", r"axis must be x or y, got z"),
+        ("fix sponge all ice/damping x 1 1 2", r"the zone bounds lo, hi must be finite and differ"),
+        ("fix sponge all ice/damping x 0 1 0", r"damping rate must be > 0 \(1/s\), got 0"),
+        ("fix sponge all ice/damping x 0 1 2 profile step",
+         r"profile must be linear, quadratic or cosine, got step"),
+        ("fix sponge all ice/damping x 0 1 2 shape cosine",
+         r"unknown keyword shape \(accepted: profile\)"),
+    ],
+)
+def test_floating_fix_arguments(fix, pattern):
+    lmp = env.new_lammps()
+    try:
+        lmp.commands_string(BLOCK_2D.format(dimension=2, atom_style="sph", lattice="sq",
+                                            set_rho="set type 1 sph/rho 917"))
+        with pytest.raises(Exception) as info:
+            lmp.command(fix)
+    finally:
+        lmp.close()
+    assert re.search(pattern, str(info.value)), str(info.value)
+
+
+def test_floating_fixes_run():
+    """Good arguments: both fixes run with the solid and report finite totals."""
+    lmp = env.new_lammps()
+    try:
+        lmp.commands_string(BLOCK_2D.format(dimension=2, atom_style="sph", lattice="sq",
+                                            set_rho="set type 1 sph/rho 917"))
+        for line in (PAIR, COEFF, FIX, FOUNDATION + " ventilation 1 all weight yes",
+                     "fix sponge all ice/damping y 0.0 0.04 5.0 profile cosine",
+                     "timestep 5e-7", "run 2"):
+            lmp.command(line)
+        buoyancy = lmp.extract_fix("float", 0, 1, 0)
+        weight = lmp.extract_fix("float", 0, 1, 2)
+        assert weight == pytest.approx(lmp.get_natoms() * 0.0917 * 9.81, rel=1e-12)
+        assert buoyancy > 0.0
+    finally:
+        lmp.close()
