@@ -109,11 +109,13 @@ def test_cli_missing_toml_file(tmp_path, capsys):
 
 
 # ---------------------------------------------------------------- bench, report errors
-def test_bench_not_implemented(capsys, tmp_path):
+def test_bench_bad_usage_writes_nothing(capsys, tmp_path):
+    # the benchmark itself (minutes of timed runs) is not run here: see tests/test_bench.py
     rec = tmp_path / "bench.json"
-    assert main(["bench", "--json", str(rec)]) == 2
-    err = capsys.readouterr().err
-    assert "not implemented yet (issue 6)" in err
+    with pytest.raises(SystemExit) as e:
+        main(["bench", "--repeats", "0", "--json", str(rec)])
+    assert e.value.code == 2
+    assert "--repeats expects a positive integer" in capsys.readouterr().err
     assert not rec.exists()
 
 

@@ -30,6 +30,17 @@ def _np(text: str) -> int:
     return n
 
 
+def _repeats(text: str) -> int:
+    try:
+        n = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"--repeats expects a positive integer, got "
+                                         f"{text!r}") from None
+    if n < 1:
+        raise argparse.ArgumentTypeError(f"--repeats expects a positive integer, got {n}")
+    return n
+
+
 def _window(text: str):
     """``T0:T1`` (either side may be empty) -> (t0 or None, t1 or None)."""
     if ":" not in text:
@@ -139,13 +150,34 @@ def build_parser() -> argparse.ArgumentParser:
 
     b = sub.add_parser(
         "bench",
-        help="performance benchmarks (not implemented yet)",
-        description="Side-by-side performance runs against LAMMPS built-in styles. Not "
-        "implemented yet (issue 6): the command exits with status 2 and writes nothing.",
+        help="performance benchmarks beside LAMMPS's own styles",
+        description="Run pair_style cspm/solid (elastic, damage on, the level-ice settings) "
+        "and LAMMPS's sph/taitwater, smd/tlsph and peri/pmb (3D) on the same particle sets "
+        "(2D 141 x 141, 3D 27^3, dx = 0.1 m) on 1 and 2 MPI ranks, each repeated and "
+        "interleaved; parse LAMMPS's timing output and write a JSON record {'results': "
+        "[...]} (median atom-steps/s per core with min and max), the ratios of ours to each "
+        "peer from the same invocation, the strong-scaling efficiency, the issue-6 targets "
+        "as PASS/FAIL and the wall-clock estimate of the paper's level-ice case, plus a "
+        "Markdown table. Exit status 0 when every run finished (failed targets are reported, "
+        "not an error), 1 if a LAMMPS run failed. Do not run other jobs meanwhile: the "
+        "numbers are timings.",
     )
+    b.add_argument("--quick", action="store_true",
+                   help="only the 20 000-atom 2D and 3D sets and the level-ice sheet, on 1 and "
+                   "2 ranks, about 4 s per run (about 6 minutes in all); default: also the 2D "
+                   "size sweep of ours (5k, 20k, 80k atoms) and about 10 s per run "
+                   "(about 20 minutes)")
+    b.add_argument("--repeats", type=_repeats, default=3, metavar="N",
+                   help="runs of every configuration; the record gives their median, min and "
+                   "max (default 3; at least 3 for a median worth quoting)")
     b.add_argument("--json", metavar="FILE", type=Path, default=None,
-                   help="where the record {'results': [...]} will be written (not written "
-                   "yet)")
+                   help="write the JSON record here (default: OUT/bench.json)")
+    b.add_argument("--markdown", metavar="FILE", type=Path, default=None,
+                   help="write the Markdown tables here (default: OUT/bench.md)")
+    b.add_argument("--out", metavar="DIR", type=Path, default=Path("runs/bench"),
+                   help="directory for the run directories (decks and LAMMPS logs of every "
+                   "repeat) and the default record (default: runs/bench)")
+    b.add_argument("--quiet", action="store_true", help="no progress lines on stderr")
     return p
 
 
@@ -259,9 +291,25 @@ def _cmd_report(args) -> int:
 
 
 def _cmd_bench(args) -> int:
-    print("icecspm: bench: not implemented yet (issue 6); nothing run, nothing written",
-          file=sys.stderr)
-    return 2
+    from . import bench
+
+    rec = bench.run_bench(quick=args.quick, repeats=args.repeats, out=args.out,
+                          progress=None if args.quiet else sys.stderr)
+    json_path = args.json or (args.out / "bench.json")
+    md_path = args.markdown or (args.out / "bench.md")
+    bench.write_record(rec, json_path, md_path)
+    for t in rec["targets"]:
+        v = t["value"]
+        vt = "-" if v is None else f"{v:.4g}"
+        print(f"{'PASS' if t['pass'] else 'FAIL'}  {t['target']}: {vt} "
+              f"({t['comparison']} {t['threshold']:.4g})")
+    if rec["machine"].get("load_note"):
+        print(f"note: {rec['machine']['load_note']}")
+    for f in rec["failures"]:
+        print(f"failed: {f['style']} {f['variant']} {f['dim']}D {f['ranks']} rank(s): "
+              f"{f['error']}", file=sys.stderr)
+    print(f"{len(rec['results'])} results; record: {json_path}, {md_path}")
+    return 1 if rec["failures"] else 0
 
 
 def main(argv=None) -> int:
