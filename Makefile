@@ -2,7 +2,7 @@
 #
 #   make venv     create/refresh .venv: pinned deps + editable install (rebuilds the C++ plugin)
 #   make plugin   fast C++ rebuild straight into .venv (after one `make venv`)
-#   make demo     venv, then run the quick oscillating-plate case
+#   make demo     venv, then run the quick icebreaking case and write its report
 #   make inputs   re-render the committed example decks inputs/<case>/ and inputs/toml/*.toml
 #   make test     venv, then pytest
 #   make clean    remove .venv, build/ and caches
@@ -60,7 +60,7 @@ plugin:
 	  done
 
 demo: venv
-	$(BIN)/icecspm run oscillating-plate --resolution quick
+	$(BIN)/icecspm run icebreaking --resolution quick --np 2
 
 # The example inputs are rendered by the package; tests/test_examples.py fails when they are
 # stale (after a change of a case's defaults, deck or sources): run this and commit inputs/.

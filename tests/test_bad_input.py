@@ -83,6 +83,7 @@ def test_good_deck_runs():
         (PAIR + " damage 2.4e6 4e6 break sometimes", r"break must be any or opening"),
         (PAIR + " damage 2.4e6 4e6 stretch 0", r"critical bond stretch must be in \(0, 1\]"),
         (PAIR + " damage 2.4e6 4e6 contact 0", r"contact stiffness scale must be in \(0, 100\]"),
+        (PAIR + " damage 2.4e6 4e6 damping 1.5", r"contact damping ratio must be in \[0, 1\], got 1.5"),
         (PAIR + " growth rate", r"keywords rankine, growth, break and stretch need the damage keyword"),
     ],
 )

@@ -34,7 +34,7 @@ constexpr int kForwardQuadratic = 3 * kMaxQuadraticTerms;    // cspm2 gradient r
 const char *const kStyle = "pair_style cspm/solid";
 constexpr int kArgSmoothingLength = 0;    // index of h among the pair_style arguments
 constexpr int kRestartInts = 11;
-constexpr int kRestartReals = 14;
+constexpr int kRestartReals = 15;
 }    // namespace
 
 PairCSPMSolid::PairCSPMSolid(LAMMPS *lmp) : Pair(lmp)
@@ -120,6 +120,7 @@ void PairCSPMSolid::settings(int narg, char **arg)
   bond_break = BondBreak::ANY;
   contact_scale = 1.0;
   contact_friction = 0.0;
+  contact_damping = 0.0;
   stretch_given = 0.0;
   bool rankine = false;
   double sigma_t = 0.0, sigma_c = 0.0;
@@ -247,6 +248,13 @@ void PairCSPMSolid::settings(int narg, char **arg)
       if (!(contact_scale > 0.0) || contact_scale > 100.0)
         error->all(FLERR, iarg + 1, "{}: contact stiffness scale must be in (0, 100], got {}", kStyle, arg[iarg + 1]);
       iarg += 2;
+    } else if (keyword == "damping") {
+      need(iarg, 1, keyword);
+      contact_damping = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (!(contact_damping >= 0.0) || contact_damping > 1.0)
+        error->all(FLERR, iarg + 1, "{}: contact damping ratio must be in [0, 1], got {}", kStyle,
+                   arg[iarg + 1]);
+      iarg += 2;
     } else if (keyword == "friction") {
       need(iarg, 1, keyword);
       contact_friction = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
@@ -257,7 +265,8 @@ void PairCSPMSolid::settings(int narg, char **arg)
     } else {
       error->all(FLERR, iarg,
                  "{}: unknown keyword {} (accepted: form, viscosity, artstress, xsph, plane, "
-                 "correction, eigmin, reinit, damage, rankine, growth, break, stretch, contact, friction)", kStyle,
+                 "correction, eigmin, reinit, damage, rankine, growth, break, stretch, contact, damping, "
+                 "friction)", kStyle,
                  keyword);
     }
   }
@@ -772,11 +781,19 @@ void PairCSPMSolid::pass_forces(bool advance)
         }
         if (!bonded[jj]) {
           // broken or never bonded: repulsive contact only (push, never pull), plus viscosity
+          // while in contact
           if (r < contact_range) {
             const double stiffness = contact_scale * contact_area * 0.5 *
                 (mat_i.youngs_modulus + materials[jtype].youngs_modulus);
-            const double normal_force = stiffness * (contact_range - r);
             const double inv_r = 1.0 / r;
+            const double reduced_mass = mass_of[i] * mass_of[j] / (mass_of[i] + mass_of[j]);
+            // spring + normal dashpot at the damping ratio zeta of the pair's reduced mass,
+            // never pulling: an inelastic contact that does not bounce
+            double normal_force = stiffness * (contact_range - r);
+            if (contact_damping > 0.0) {
+              const double dashpot = 2.0 * contact_damping * std::sqrt(stiffness * reduced_mass);
+              normal_force = std::fmax(0.0, normal_force - dashpot * dvdx * inv_r);
+            }
             for (int k = 0; k < 3; k++) contact[k] += normal_force * inv_r * d[k];
             if (with_friction) {
               // Coulomb friction against the tangential sliding velocity, |F_t| <= mu |F_n|;
@@ -788,14 +805,15 @@ void PairCSPMSolid::pass_forces(bool advance)
               const double slip_speed =
                   std::sqrt(slip[0] * slip[0] + slip[1] * slip[1] + slip[2] * slip[2]);
               if (slip_speed > 0.0) {
-                const double reduced_mass = mass_of[i] * mass_of[j] / (mass_of[i] + mass_of[j]);
                 const double stick = 0.5 * reduced_mass / update->dt * slip_speed;
                 const double tangential = std::fmin(contact_friction * normal_force, stick) / slip_speed;
                 for (int k = 0; k < 3; k++) contact[k] -= tangential * slip[k];
               }
             }
           }
-          if (viscous && dvdx < 0.0) {
+          // the viscosity damps the contact only: separate bodies approaching each other
+          // inside the kernel support but not yet touching feel nothing
+          if (viscous && dvdx < 0.0 && r < contact_range) {
             const double phi = h * dvdx / (rsq + eta_sq);
             const double c_mean = 0.5 * (mat_i.bulk_sound_speed + materials[jtype].bulk_sound_speed);
             const double visc = (-visc_alpha * c_mean * phi + visc_beta * phi * phi) / (0.5 * (rho_i + rho[j]));
@@ -1123,7 +1141,7 @@ void PairCSPMSolid::write_restart_settings(FILE *fp)
                                        artstress_exponent, xsph_eps, eig_floor, cfl_number,
                                        drucker_prager.tensile_strength,
                                        drucker_prager.compressive_strength, contact_scale,
-                                       stretch_given, contact_friction};
+                                       stretch_given, contact_friction, contact_damping};
   fwrite(ints, sizeof(int), kRestartInts, fp);
   fwrite(reals, sizeof(double), kRestartReals, fp);
 }
@@ -1161,6 +1179,7 @@ void PairCSPMSolid::read_restart_settings(FILE *fp)
   contact_scale = reals[11];
   stretch_given = reals[12];
   contact_friction = reals[13];
+  contact_damping = reals[14];
   if (damage_on) drucker_prager = DruckerPrager::fit(reals[9], reals[10], ints[8] != 0);
 }
 

@@ -106,6 +106,7 @@ class PairCSPMSolid : public LAMMPS_NS::Pair {
   BondBreak bond_break = BondBreak::ANY;
   double contact_scale = 1.0;
   double contact_friction = 0.0;    // Coulomb mu of broken/unbonded contacts
+  double contact_damping = 0.0;     // normal dashpot, fraction of critical
 
   // bond state of each neighbour-list slot (1 intact), rebuilt from the fix's partner lists
   // whenever the neighbour list is rebuilt

@@ -884,6 +884,8 @@ class DamageCase(SolidCase):
                            "here means: keyword stretch not given)", lo=0.0, hi=1.0)
     contact: float = param(1.0, "style default: penalty contact stiffness E dx^(d-2) x 1",
                            lo=0.0, hi=100.0, lo_open=True)
+    contact_damping: float = param(0.0, "style default (keyword damping): no normal dashpot",
+                                   lo=0.0, hi=1.0)
 
     UNBREAKABLE_TYPES: ClassVar[tuple[int, ...]] = ()
 
@@ -898,7 +900,10 @@ class DamageCase(SolidCase):
              f" growth {self.growth} break {self.break_rule}")
         if self.stretch > 0.0:
             s += f" stretch {fmt(self.stretch)}"
-        return s + f" contact {fmt(self.contact)}"
+        s += f" contact {fmt(self.contact)}"
+        if self.contact_damping > 0.0:
+            s += f" damping {fmt(self.contact_damping)}"
+        return s
 
     def pair_coeff_lines(self) -> list[str]:
         return super().pair_coeff_lines() + [
@@ -1537,6 +1542,9 @@ CASES: dict[str, type[CaseBase]] = {
     c.NAME: c for c in (PatchTest, MomentumBlock, BarWave, OscillatingPlate, Rings, ParallelBlock,
                         Tension, FragmentBar, ThreePointBending)
 }
+# the floating-ice cases build on DamageCase: floating.py imports this module and adds its
+# cases to CASES when it has defined them (either import order works)
+from . import floating as _floating  # noqa: E402,F401
 
 
 def _coerce(cls, key: str, text: str):

@@ -302,6 +302,17 @@ def build_record(run_dir, window=None, plots: bool = True, period: str = "autoco
                 rec.figures.append(png.name)
     if case is not None:
         rec.rows = _rows(case, hcols, window, rec)
+        if hasattr(case, "evaluate"):
+            # cases that reduce their own output (floating ice): the same rows as validate
+            try:
+                rows, details = case.evaluate(run_dir)
+                rec.rows += rows
+                rec.notes += [f"{case.NAME}: {k} = {v}" for k, v in details.items()
+                              if isinstance(v, (int, float, str))]
+                if plots and hasattr(case, "figures"):
+                    rec.figures += [p.name for p in case.figures(run_dir)]
+            except IcecspmError as exc:
+                rec.notes.append(f"{case.NAME}: rows not evaluated ({exc})")
     return rec
 
 

@@ -23,6 +23,8 @@ from .dumps import read_frames
 from .errors import IcecspmError
 from .report import Row, new_figure, save_figure
 from .run import run_case
+from .validate_floating import (validate_absorbing_zone, validate_foundation_beam,
+                                validate_icebreaking, validate_thickness_sweep)
 
 __all__ = ["VALIDATIONS", "validate_patch_test", "validate_bar_wave",
            "validate_oscillating_plate", "validate_rings", "validate_parallel_restart",
@@ -661,5 +663,9 @@ VALIDATIONS: dict[str, Callable[..., list[Row]]] = {
     "tension": validate_tension,
     "fragments": validate_fragments,
     "three-point-bending": validate_three_point_bending,
+    "foundation-beam": validate_foundation_beam,
+    "absorbing-zone": validate_absorbing_zone,
+    "icebreaking": validate_icebreaking,
+    "thickness-sweep": validate_thickness_sweep,
 }
 

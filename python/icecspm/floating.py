@@ -1,0 +1,808 @@
+# SPDX-License-Identifier: GPL-2.0-only
+"""Floating-ice cases on the elastic foundation (paper Sec. 5.1, physics.md §5-6,
+validation.md rows B (foundation beam), C (breaking load) and D).
+
+* :class:`FoundationBeam` (``foundation-beam``): a semi-infinite floating beam under a slowly
+  ramped end load, compared with Hetenyi's w(x) and the breaking load of Eq. 6.
+* :class:`Icebreaking` (``icebreaking``): the paper's level ice against a 25 degree slope
+  moving at 3 m/s (Table 1), with the absorbing zone, piece lengths against Eq. 7.
+
+Both are 2D plane stress per metre of width (the beam rigidity E I of Eqs. 6-7; physics.md
+§6.2 gives the plate values beside it), vertical = y, water level y = 0, and use
+``fix ice/foundation`` (docs/fix_ice_foundation.rst).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import ClassVar
+
+import numpy as np
+
+from pathlib import Path
+
+from . import analysis, analytic, reduce
+from .cases import CASES, SRC_TABLE1, DamageCase, param
+from .deck import FIX_ID, ParticleSet, fmt
+from .dumps import read_frames
+from .errors import IcecspmError
+from .report import Row, new_figure, save_figure
+
+__all__ = ["FloatingSheet", "FoundationBeam", "Icebreaking", "FlexuralPulse"]
+
+SRC_PHYS5 = "physics.md §5.1-5.3 (paper Eqs. 22-23)"
+
+
+@dataclass(frozen=True)
+class FloatingSheet(DamageCase):
+    """A level ice sheet floating at hydrostatic equilibrium: n_thick rows of particles
+    through the thickness, its left edge at x = 0, water level y = 0."""
+
+    plane: str = param("stress", "physics.md §6.2: the beam rigidity E I of Eqs. 6-7 is the 2D "
+                       "plane-stress one (plate E/(1-nu^2) reported beside it)",
+                       choices=("stress",))
+    thickness: float = param(1.0, SRC_TABLE1 + ": ice_thickness_m", lo=0.0, lo_open=True)
+    n_thick: int = param(4, "numerical choice: particles through the thickness", lo=3, hi=40)
+    sheet_length: float = param(100.0, SRC_TABLE1 + ": ice_length_m", lo=0.0, lo_open=True)
+    rho_w: float = param(1025.0, SRC_TABLE1 + ": rho_water", lo=0.0, lo_open=True)
+    gravity: float = param(analytic.G_GRAVITY, "standard gravity", lo=0.0, lo_open=True)
+    a_v: float = param(1.0, SRC_TABLE1 + ": a_v (fully ventilated)", lo=0.0, hi=1.0)
+    dx: float = param(0.0, "derived: thickness / n_thick (leave 0)", lo=0.0)
+
+    def check(self):
+        super().check()
+        if self.rho0 >= self.rho_w:
+            raise IcecspmError(f"{self.NAME}: rho0 = {self.rho0} (ice) must be < rho_w = "
+                               f"{self.rho_w} (the ice must float)")
+        n_dx = self.thickness / self.n_thick
+        if self.dx == 0.0:
+            object.__setattr__(self, "dx", n_dx)
+        elif abs(self.dx - n_dx) > 1e-12 * n_dx:
+            raise IcecspmError(f"{self.NAME}: dx = {self.dx} must equal thickness/n_thick = "
+                               f"{n_dx}; leave dx = 0 (derived)")
+        if self.n_length < 4 * self.n_thick:
+            raise IcecspmError(f"{self.NAME}: sheet_length = {self.sheet_length} must be at "
+                               f"least 4 thicknesses")
+
+    # ---- geometry and references
+    @property
+    def n_length(self) -> int:
+        return int(round(self.sheet_length / self.dx))
+
+    @property
+    def draft(self) -> float:
+        return analytic.ice_draft(self.thickness, self.rho0, self.rho_w)
+
+    def breaking_reference(self, plate: bool = False) -> analytic.BreakingReference:
+        """Eqs. 6-7 on this case's parameters, per metre of width, at sigma_f = sigma_t."""
+        return analytic.level_ice_breaking(self.E, self.nu, self.thickness, self.rho_w,
+                                           self.sigma_t, plate=plate, g=self.gravity)
+
+    @property
+    def foundation_period(self) -> float:
+        """Heave period of a rigid floating sheet, 2 pi sqrt(rho_i h / (rho_w g))."""
+        return 2.0 * math.pi * math.sqrt(self.rho0 * self.thickness / (self.rho_w * self.gravity))
+
+    def sheet_positions(self, x0: float = 0.0) -> np.ndarray:
+        """Lattice of the sheet, columns from x0, rows from the bottom at -draft."""
+        x = self.lattice_box(self.n_length, self.n_thick)
+        x[:, 0] += x0
+        x[:, 1] -= self.draft
+        return x
+
+    def sheet_ids(self, x: np.ndarray) -> dict[str, np.ndarray]:
+        """1-based IDs of the top row, the mid-thickness row(s) and the first column."""
+        row = np.rint((x[:, 1] + self.draft) / self.dx - 0.5).astype(int)
+        col = np.rint((x[:, 0] - x[:, 0].min()) / self.dx).astype(int)
+        mid = np.abs(row - 0.5 * (self.n_thick - 1)) <= 0.5
+        return {"top": np.flatnonzero(row == self.n_thick - 1) + 1,
+                "mid": np.flatnonzero(mid) + 1,
+                "edge": np.flatnonzero(col == 0) + 1,
+                "column": col}
+
+    def foundation_lines(self, group: str = "ice", top: str = "top") -> list[str]:
+        return [
+            "# buoyancy of Eq. 22 and the ventilation of Eq. 23 (docs/fix_ice_foundation.rst);"
+            " includes the weight",
+            f"fix float {group} ice/foundation 0.0 {fmt(self.rho_w)} {fmt(self.gravity)} "
+            f"{fmt(self.dx)} ventilation {fmt(self.a_v)} {top}",
+        ]
+
+    def derived(self) -> dict:
+        d = super().derived()
+        beam, plate = self.breaking_reference(), self.breaking_reference(plate=True)
+        d.update({"draft": self.draft, "freeboard": self.thickness - self.draft,
+                  "n_length": self.n_length, "foundation_period": self.foundation_period,
+                  "EI": beam.EI, "k": beam.k, "l": beam.l, "inv_lambda": beam.inv_lambda,
+                  "breaking_length_eq7": beam.breaking_length,
+                  "breaking_length_eq7_plate": plate.breaking_length,
+                  "breaking_force_eq6": beam.breaking_force,
+                  "breaking_force_eq6_plate": plate.breaking_force})
+        return d
+
+
+SRC_BEAM = ("numerical choice for the quick static check: E and sigma scaled by 1/106 from "
+            "Table 1 with h = 0.5 m so that h/l = 0.2 (shear deflection < 1%, physics.md §9.5) "
+            "and relaxation takes ~10^4 steps per heave period; failure strain sigma_t/E as "
+            "for the paper's ice")
+
+
+@dataclass(frozen=True)
+class FoundationBeam(FloatingSheet):
+    """Static floating beam under an end load (physics.md §9.5, validation.md B and C).
+
+    Phase 1: the edge load P ramps to ``load_fraction`` x F_v(Eq. 6) over ``ramp_periods``
+    heave periods and is held; the beam's mid-thickness deflection is compared with Hetenyi's
+    w(x) = (2 P lambda/k) e^(-lambda x) cos(lambda x) at the edge and at lambda x = pi/4.
+    Phase 2: P ramps on until the sheet breaks; the load at the first broken bond is compared
+    with Eq. 6 and the crack position with x* of Eq. 7. Global viscous damping at the heave
+    frequency makes the loading quasi-static.
+    """
+
+    NAME: ClassVar[str] = "foundation-beam"
+    RESOLUTION_DEFAULTS: ClassVar[dict] = {
+        "quick": {},
+        "paper": {"E": 4.0e9, "sigma_t": 2.4e6, "sigma_c": 4.0e6, "thickness": 1.0,
+                  "n_thick": 5, "sheet_length": 0.0},
+    }
+
+    E: float = param(4.0e9 / 106.0, SRC_BEAM, lo=0.0, lo_open=True)
+    sigma_t: float = param(2.4e6 / 106.0, SRC_BEAM, lo=0.0, lo_open=True)
+    sigma_c: float = param(4.0e6 / 106.0, SRC_BEAM, lo=0.0, lo_open=True)
+    thickness: float = param(0.5, SRC_BEAM, lo=0.0, lo_open=True)
+    sheet_length: float = param(0.0, "numerical choice: 0 = 6/lambda (the end load's "
+                                "deflection has decayed to e^-6 there)", lo=0.0)
+    a_v: float = param(1.0, SRC_TABLE1 + ": a_v = 1 keeps the foundation linear when the edge "
+                       "is pushed below the water line (Eq. 23)", lo=0.0, hi=1.0)
+    load_fraction: float = param(0.5, "numerical choice: the deflection check at half the "
+                                 "breaking load (linear range)", lo=0.0, hi=0.9, lo_open=True)
+    ramp_periods: float = param(2.0, "numerical choice: load ramp over 2 heave periods",
+                                lo=0.5)
+    hold_periods: float = param(1.0, "numerical choice: hold 1 heave period before reading "
+                                "w(x) (measured: the residual oscillation is 1e-3 of w)", lo=0.5)
+    break_periods: float = param(2.0, "numerical choice: phase 2 ramps P from the hold value "
+                                 "to final_fraction x F_v over 2 heave periods", lo=0.5)
+    final_fraction: float = param(1.5, "numerical choice: phase 2 ends at 1.5 F_v (Eq. 6), "
+                                  "above the load at which the outer particle row, at "
+                                  "(1 - 1/n_thick) of the half thickness, reaches sigma_t",
+                                  lo=1.0, hi=3.0)
+    correction: str = param("cspm2", "measured (foundation-beam, n_thick 4): first-order CSPM "
+                            "bends too softly (edge deflection +13%); the quadratic "
+                            "correction is within 1.4%", choices=("cspm", "cspm2", "none"))
+    damping: float = param(1.0, "numerical choice: viscous damping rate x the heave angular "
+                           "frequency (quasi-static loading)", lo=0.0, lo_open=True)
+    xsph: float = param(0.0, "numerical choice: XSPH off (a static problem)", lo=0.0, hi=1.0)
+    out_every: int = param(50, "numerical choice: history sampling interval [steps]", lo=1)
+
+    def check(self):
+        if self.sheet_length == 0.0:
+            lam = analytic.hetenyi_lambda(analytic.flexural_rigidity(self.E, self.thickness),
+                                          analytic.foundation_modulus(self.rho_w, g=self.gravity))
+            dx = self.thickness / self.n_thick
+            object.__setattr__(self, "sheet_length", math.ceil(6.0 / lam / dx) * dx)
+        super().check()
+
+    @property
+    def heave_omega(self) -> float:
+        return 2.0 * math.pi / self.foundation_period
+
+    @property
+    def hold_load(self) -> float:
+        return self.load_fraction * self.breaking_reference().breaking_force
+
+    @property
+    def final_load(self) -> float:
+        return self.final_fraction * self.breaking_reference().breaking_force
+
+    @property
+    def phase_steps(self) -> tuple[int, int, int]:
+        T = self.foundation_period
+        return tuple(int(math.ceil(p * T / self.dt))
+                     for p in (self.ramp_periods, self.hold_periods, self.break_periods))
+
+    @property
+    def total_steps(self) -> int:
+        return sum(self.phase_steps)
+
+    def vmax_estimate(self):
+        return 0.0, 0.0
+
+    def particles(self) -> ParticleSet:
+        x = self.sheet_positions()
+        ids = self.sheet_ids(x)
+        lo, hi = self.box_around(x, 4.0 * self.thickness)
+        n = len(x)
+        # the column whose centre is nearest x* = pi/(4 lambda) from the loaded edge
+        lam = 1.0 / self.breaking_reference().inv_lambda
+        col_star = int(round(math.pi / (4.0 * lam) / self.dx - 0.5))
+        star = np.flatnonzero((ids["column"] == col_star)) + 1
+        return ParticleSet(x=x, v=np.zeros_like(x), types=np.ones(n, int),
+                           rho=np.full(n, self.rho0), masses={1: self.mass}, box_lo=lo,
+                           box_hi=hi,
+                           info={**ids, "star": star, "col_star": col_star})
+
+    def derived(self) -> dict:
+        d = super().derived()
+        ps = self.particles()
+        d.update({"hold_load": self.hold_load, "final_load": self.final_load,
+                  "phase_steps": list(self.phase_steps), "natoms": ps.n,
+                  "x_edge_column": 0.5 * self.dx,
+                  "x_star_column": (ps.info["col_star"] + 0.5) * self.dx})
+        return d
+
+    def body(self, ps):
+        n1, n2, n3 = self.phase_steps
+        edge = ps.info["edge"]
+        per_atom = 1.0 / len(edge)
+        gamma = self.damping * self.heave_omega * self.mass
+        t1, t2 = n1 * self.dt, (n1 + n2) * self.dt
+        P1, P2 = self.hold_load, self.final_load
+        t3 = (n1 + n2 + n3) * self.dt
+        e = self.out_every
+        return (
+            self.header("floating beam under an end load")
+            + ["read_data data.lmp",
+               "group ice type 1",
+               f"group top id {' '.join(map(str, ps.info['top']))}",
+               f"group mid id {' '.join(map(str, ps.info['mid']))}",
+               f"group edge id {' '.join(map(str, edge))}",
+               f"group edgemid intersect edge mid",
+               f"group star id {' '.join(map(str, ps.info['star']))}",
+               "group starmid intersect star mid"]
+            + self.styles("all")
+            + self.foundation_lines()
+            + ["# quasi-static loading: viscous damping at the heave frequency",
+               f"fix calm ice viscous {fmt(gamma)}",
+               "# edge load P(t) [N per metre of width], downward, spread over the edge column",
+               f"variable P equal \"(time<{fmt(t1)})*{fmt(P1)}*time/{fmt(t1)}"
+               f" + (time>={fmt(t1)})*(time<{fmt(t2)})*{fmt(P1)}"
+               f" + (time>={fmt(t2)})*({fmt(P1)}+({fmt(P2 - P1)})*(time-{fmt(t2)})"
+               f"/{fmt(t3 - t2)})\"",
+               f"variable Fedge equal -v_P*{fmt(per_atom)}",
+               "fix load edge addforce 0.0 v_Fedge 0.0"]
+            + self.damage_computes()
+            + ["compute dmax all reduce max c_s[1]",
+               "compute bonds all reduce sum c_s[6]",
+               "variable t equal time",
+               "variable yedge equal xcm(edgemid,y)",
+               "variable ystar equal xcm(starmid,y)",
+               f"fix hist all ave/time {e} 1 {e} v_t v_P v_yedge v_ystar f_float c_dmax c_bonds "
+               "file history.dat format ' %.12g'",
+               "variable broken equal \"c_dmax>0.999\"",
+               f"fix halt all halt {e} v_broken > 0.5 error continue"]
+            + self.thermo(max(1, self.total_steps // 40), " v_P v_yedge c_dmax c_bonds")
+            + ["dump d all custom {} dump.beam id x y z c_s[1] c_s[3] c_s[4] c_s[6]".format(
+                max(1, self.total_steps // 40)),
+               "dump_modify d sort id",
+               f"run {n1 + n2}",
+               "write_dump all custom dump.hold id x y z modify sort id format float %.17g",
+               f"run {n3}",
+               "write_dump all custom dump.final id x y z c_s[1] c_s[3] c_s[4] c_s[6] c_frag "
+               "modify sort id"]
+        )
+
+    # ---- evaluation (icecspm validate foundation-beam, icecspm report)
+    def evaluate(self, run_dir) -> tuple[list[Row], dict]:
+        """Rows and details of a finished run in ``run_dir``: the held deflection at the edge
+        and at lambda x = pi/4 against Hetenyi, the load at the first broken bond against
+        Eq. 6, and where the crack opened against x* of Eq. 7."""
+        run_dir = Path(run_dir)
+        h = analysis.read_history_columns(run_dir / "history.dat")
+        ps = self.particles()
+        beam = self.breaking_reference()
+        n1, n2, _ = self.phase_steps
+        t_hold = (n1 + n2) * self.dt
+        t = h["v_t"]
+        window = (t > t_hold - 0.25 * self.foundation_period) & (t <= t_hold + 1e-12)
+        if not np.any(window):
+            raise IcecspmError(f"{self.NAME}: {run_dir / 'history.dat'} ends before the hold "
+                               f"(t = {t_hold:.4g} s)")
+        load = float(np.mean(h["v_P"][window]))
+        x_edge, x_star = 0.5 * self.dx, (ps.info["col_star"] + 0.5) * self.dx
+        # downward deflection of the mid-thickness particles from their start
+        w_edge = -float(np.mean(h["v_yedge"][window] - h["v_yedge"][0]))
+        w_star = -float(np.mean(h["v_ystar"][window] - h["v_ystar"][0]))
+        ref_edge = float(analytic.hetenyi_deflection(x_edge, load, beam.EI, beam.k))
+        ref_star = float(analytic.hetenyi_deflection(x_star, load, beam.EI, beam.k))
+        src = (f"Hetenyi w = (2 P lambda/k) e^(-lambda x) cos(lambda x) with this case's "
+               f"E I = {beam.EI:.4g} N m^2, k = rho_w g = {beam.k:.4g} N/m^2 (physics.md §9.5)")
+        rows = [
+            Row(self.NAME, f"edge deflection at P = {load:.4g} N/m, x = {x_edge:.4g} m [m]",
+                w_edge, ref_edge, src, 0.03, self.resolution),
+            Row(self.NAME, f"deflection at lambda x = pi/4 (x = {x_star:.4g} m) [m]", w_star,
+                ref_star, src, 0.03, self.resolution),
+        ]
+        details = {"hold_load": load, "w_edge": w_edge, "w_edge_ref": ref_edge,
+                   "w_star": w_star, "w_star_ref": ref_star, "x_edge": x_edge,
+                   "x_star_column": x_star}
+        intact = h["c_bonds"]
+        broken = np.flatnonzero(intact < intact[0])
+        eq6 = (f"Eq. 6 F_v = sigma_t b h^2 e^(pi/4)/(6 l), l = (EI/k)^(1/4) = {beam.l:.4g} m, "
+               f"sigma_t = {self.sigma_t:.4g} Pa (physics.md §6.1)")
+        if broken.size:
+            k = int(broken[0])
+            p_break = float(h["v_P"][k])
+            details.update({"break_time": float(t[k]), "break_load": p_break})
+            rows.append(Row(self.NAME, "edge load at the first broken bond [N/m]", p_break,
+                            beam.breaking_force, eq6, 0.10, self.resolution))
+            final = read_frames(run_dir / "dump.final")[-1]
+            damaged = final["c_s[1]"] >= 0.999
+            if np.any(damaged):
+                x0 = ps.x[final["id"].astype(int) - 1, 0]
+                x_crack = float(np.median(x0[damaged]))
+                details.update({"crack_x": x_crack, "damaged_atoms": int(damaged.sum())})
+                rows.append(Row(self.NAME, "crack position from the loaded edge [m]", x_crack,
+                                beam.breaking_length, "Eq. 7 x* = pi/(4 lambda) with this "
+                                "case's E I and k (physics.md §6.1)", 0.10, self.resolution))
+        else:
+            rows.append(Row(self.NAME, "edge load at the first broken bond [N/m]", None,
+                            beam.breaking_force, eq6 + "; no bond broke in the run", 0.10,
+                            self.resolution))
+        rows.append(Row(self.NAME, "Eq. 6 with the plate modulus E/(1-nu^2) [N/m]",
+                        self.breaking_reference(plate=True).breaking_force, beam.breaking_force,
+                        "physics.md §6.2 (shown beside the beam value)", 0.0, self.resolution,
+                        kind="info"))
+        return rows, details
+
+
+SRC_QUICK_ICE = ("numerical choice for the quick run (a few minutes on 2 cores): Table 1's E "
+                 "/ 16 and the paper's sigma_t, sigma_c / 4 (sigma ~ sqrt(E)), which keeps "
+                 "Table 1's impact number rho c v / sigma and edge deflection at breaking w/h "
+                 "(measured: with sigma / 16 the edge crushed on impact instead of bending), "
+                 "halves the breaking length (Eq. 7 ~ E^1/4) and quarters the steps per metre "
+                 "of travel; the reference is Eq. 7 on these values")
+
+
+@dataclass(frozen=True)
+class Icebreaking(FloatingSheet):
+    """Level ice against a sloping structure (paper Sec. 5.1, validation.md row D).
+
+    The sheet (type 1) floats on ``fix ice/foundation`` with a_v; its far end (type 3, the
+    last ``clamp_columns`` columns) is fixed and the ``damping_zone`` before it absorbs waves
+    (``fix ice/damping``). The structure (type 2, unbreakable, ``structure_layers`` particle
+    layers behind a plane face at ``slope_angle`` to the horizontal, rising towards the ice:
+    the downward-breaking orientation of Eqs. 1-2) is moved by ``fix move`` at ``speed``
+    into the sheet; it closes the initial bond-free gap of 3h at ``approach_factor`` x speed
+    (touching, with no force, at the end), then accelerates uniformly to ``speed`` over
+    ``ramp_time`` (no impact: a rigid face hitting the ice at 3 m/s sends a stress
+    rho c v beyond the crushing strength, and the edge crushed instead of bending).
+    It meets the ice only through the penalty contact (+ Coulomb friction mu) of broken or
+    never-bonded pairs. Outputs: forces of the ice on the structure (resistance F_h and the
+    vertical force F_v), damage/stress/fragment dumps, pieces from the fragment IDs.
+    """
+
+    NAME: ClassVar[str] = "icebreaking"
+    RESOLUTION_DEFAULTS: ClassVar[dict] = {
+        "quick": {},
+        "paper": {"E": 4.0e9, "sigma_t": 2.4e6, "sigma_c": 4.0e6, "n_thick": 10,
+                  "sheet_length": 100.0, "alpha": 5.0, "beta": 5.0, "run_time": 15.0},
+    }
+
+    E: float = param(4.0e9 / 16.0, SRC_QUICK_ICE, lo=0.0, lo_open=True)
+    sigma_t: float = param(2.4e6 / 4.0, SRC_QUICK_ICE, lo=0.0, lo_open=True)
+    sigma_c: float = param(4.0e6 / 4.0, SRC_QUICK_ICE, lo=0.0, lo_open=True)
+    sheet_length: float = param(45.0, "numerical choice (quick): 12 m of travel + 3 breaking "
+                                "lengths + the damping zone (paper: Table 1's 100 m)",
+                                lo=0.0, lo_open=True)
+    alpha: float = param(1.0, "quick: style default 1 (Table 1's alpha_Pi = 5 at the paper "
+                         "resolution; it cuts the stable time step 2.3x)", lo=0.0)
+    beta: float = param(1.0, "quick: style default 1 (Table 1's beta_Pi = 5 at the paper "
+                        "resolution)", lo=0.0)
+    eps_r: float = param(0.0, "measured: off (artificial stress destabilised quasi-static "
+                         "tension, docs/pair_cspm_solid.rst); Table 1's 0.5 via --set",
+                         lo=0.0, hi=1.0)
+    n_as: float = param(2.55, SRC_TABLE1 + ": artificial_stress_n", lo=0.0, lo_open=True)
+    correction: str = param("cspm2", "measured (foundation-beam): first-order CSPM bends too "
+                            "softly at 4-10 particles through the thickness",
+                            choices=("cspm", "cspm2", "none"))
+    speed: float = param(3.0, SRC_TABLE1 + ": slope_speed_m_s", lo=0.0, lo_open=True)
+    slope_angle: float = param(25.0, SRC_TABLE1 + ": slope_angle_deg", lo=5.0, hi=85.0)
+    contact: float = param(0.01, "measured: penalty stiffness 0.01 E per pair; at 1 and 0.05 "
+                           "the contact chattered (the edge bounced off the stiff face and the "
+                           "re-impacts crushed it), at 0.01 it stays engaged (penetration "
+                           "~1 cm at 30 kN/m)", lo=0.0, hi=100.0, lo_open=True)
+    contact_damping: float = param(1.0, "numerical choice: a critically damped (inelastic) "
+                                   "contact", lo=0.0, hi=1.0)
+    friction: float = param(0.0, "paper gives no friction coefficient; physics.md §6.3 "
+                            "tabulates Eqs. 1-2 for mu = 0-0.15 (set it with --set)", lo=0.0,
+                            hi=1.0)
+    damping_zone: float = param(10.0, SRC_TABLE1 + ": damping_zone_m", lo=0.0)
+    damping_rate: float = param(2.0, "numerical choice: maximum damping rate = 2 x the heave "
+                                "angular frequency sqrt(rho_w g/(rho_i h)) (measured "
+                                "reflection in docs/fix_ice_damping.rst)", lo=0.0, lo_open=True)
+    clamp_columns: int = param(2, "numerical choice: fixed far end, 2 particle columns", lo=1)
+    structure_layers: int = param(2, "numerical choice: the face row and one row behind it "
+                                  "(no penetration at the contact range dx)", lo=2)
+    face_refinement: int = param(2, "measured: face particles at dx/2 along the slope; at dx "
+                                 "the ice corner interlocked with the face (F_h/F_v = 1.25 "
+                                 "at mu = 0 against 0.466 of Eqs. 1-2)", lo=1, hi=16)
+    approach_factor: float = param(10.0, "numerical choice: the initial 3h gap (no bonds "
+                                   "between ice and structure) is closed at 10 x speed, up "
+                                   "to touching (gap dx) with no force", lo=1.0)
+    ramp_time: float = param(0.25, "numerical choice: from rest in contact to speed in "
+                             "0.25 s (measured: an impact at full speed crushed the edge)",
+                             lo=0.0)
+    run_time: float = param(4.5, "numerical choice (quick): 13 m of travel, about two "
+                            "breaking cycles at the quick breaking length", lo=0.0, lo_open=True)
+    frames: int = param(30, "numerical choice: dump frames over the run", lo=2)
+    dt_factor: float = param(0.5, "measured: contact and crushing at the slope raise the "
+                             "velocity divergence; 0.8 x the estimate was exceeded during "
+                             "the run", lo=0.0, hi=1.0, lo_open=True)
+    out_every: int = param(20, "numerical choice: force history = means over blocks of 20 "
+                           "steps (the contact force chatters from step to step)", lo=1)
+
+    def check(self):
+        super().check()
+        if self.damping_zone + (self.clamp_columns + 2) * self.dx >= self.sheet_length:
+            raise IcecspmError(f"icebreaking: damping_zone = {self.damping_zone} leaves no free "
+                               f"sheet in sheet_length = {self.sheet_length}")
+
+    # ---- geometry
+    @property
+    def angle(self) -> float:
+        return math.radians(self.slope_angle)
+
+    @property
+    def contact_height(self) -> float:
+        """y of the top particle row, where the slope face meets the sheet's edge."""
+        return self.thickness - self.draft - 0.5 * self.dx
+
+    @property
+    def initial_gap(self) -> float:
+        """Normal distance face - nearest ice particle at t = 0: beyond the bond range 3h."""
+        return 3.0 * self.h + 0.5 * self.dx
+
+    @property
+    def approach_distance(self) -> float:
+        """Horizontal travel of the structure until its first particle comes within the
+        contact range dx of an ice particle (touching, no force yet)."""
+        ice = self.sheet_positions()[:, :2]
+        face = self.structure_positions()[:, :2]
+        dy = ice[:, None, 1] - face[None, :, 1]
+        reach = np.sqrt(np.maximum(self.dx**2 - dy**2, 0.0))
+        shift = np.where(np.abs(dy) < self.dx, ice[:, None, 0] - face[None, :, 0] - reach,
+                         np.inf)
+        return float(shift.min())
+
+    @property
+    def approach_time(self) -> float:
+        return self.approach_distance / (self.approach_factor * self.speed)
+
+    @property
+    def total_steps(self) -> int:
+        return int(math.ceil(self.run_time / self.dt))
+
+    def structure_motion(self) -> tuple[str, str]:
+        """LAMMPS expressions of the structure's x displacement and velocity against time:
+        approach at approach_factor x speed, then from rest uniformly to speed over
+        ramp_time, then constant speed."""
+        ta, va, v, tr = self.approach_time, self.approach_factor * self.speed, self.speed, \
+            self.ramp_time
+        xa = va * ta
+        t1 = ta + tr
+        ramp_x = f"{fmt(v / (2.0 * tr))}*(time-{fmt(ta)})^2" if tr > 0 else "0.0"
+        ramp_v = f"{fmt(v / tr)}*(time-{fmt(ta)})" if tr > 0 else "0.0"
+        motion = (f"(time<{fmt(ta)})*{fmt(va)}*time + (time>={fmt(ta)})*(time<{fmt(t1)})*"
+                  f"({fmt(xa)}+{ramp_x}) + (time>={fmt(t1)})*({fmt(xa + 0.5 * v * tr)}+"
+                  f"{fmt(v)}*(time-{fmt(t1)}))")
+        velocity = (f"(time<{fmt(ta)})*{fmt(va)} + (time>={fmt(ta)})*(time<{fmt(t1)})*"
+                    f"{ramp_v} + (time>={fmt(t1)})*{fmt(v)}")
+        return motion, velocity
+
+    def vmax_estimate(self):
+        v = self.approach_factor * self.speed
+        return v, self.h * v / self.dx
+
+    def structure_positions(self) -> np.ndarray:
+        """Particles of the structure at t = 0: the face row on the face line through
+        (x_f, contact_height) at spacing dx/face_refinement, and structure_layers - 1 rows at
+        spacing dx behind it."""
+        a = self.angle
+        tangent = np.array([math.cos(a), math.sin(a)])
+        normal = np.array([math.sin(a), -math.cos(a)])    # out of the structure, into the ice
+        x_face = 0.5 * self.dx - self.initial_gap / math.sin(a)
+        anchor = np.array([x_face, self.contact_height])
+        y_low = -self.draft - 1.5 * self.thickness    # broken ice slides below the sheet
+        y_high = self.thickness - self.draft + 0.5 * self.thickness
+        s_lo = (y_low - anchor[1]) / math.sin(a)
+        s_hi = (y_high - anchor[1]) / math.sin(a)
+        rows = []
+        for layer in range(self.structure_layers):
+            step = self.dx / (self.face_refinement if layer == 0 else 1)
+            s = np.arange(math.floor(s_lo / step), math.ceil(s_hi / step) + 1) * step
+            offset = -layer * self.dx
+            rows.append(anchor + s[:, None] * tangent + offset * normal)
+        pts = np.vstack(rows)
+        return np.column_stack([pts, np.zeros(len(pts))])
+
+    def particles(self) -> ParticleSet:
+        sheet = self.sheet_positions()
+        ids = self.sheet_ids(sheet)
+        types = np.where(ids["column"] >= self.n_length - self.clamp_columns, 3, 1)
+        struct = self.structure_positions()
+        x = np.vstack([sheet, struct])
+        types = np.concatenate([types, np.full(len(struct), 2)])
+        travel = self.approach_distance + self.speed * self.run_time
+        lo = np.minimum(x.min(axis=0), struct.min(axis=0)) - 4.0 * self.thickness
+        hi = x.max(axis=0) + 4.0 * self.thickness
+        hi[0] = max(hi[0], struct[:, 0].max() + travel + 4.0 * self.thickness)
+        lo[1] = min(lo[1], -self.draft - 6.0 * self.thickness)
+        if self.dim == 2:
+            lo[2], hi[2] = -0.5 * self.dx, 0.5 * self.dx
+        n = len(x)
+        return ParticleSet(x=x, v=np.zeros_like(x), types=types, rho=np.full(n, self.rho0),
+                           masses={1: self.mass, 2: self.mass, 3: self.mass}, box_lo=lo,
+                           box_hi=hi, info={"top": ids["top"], "n_sheet": len(sheet)})
+
+    def pair_coeff_lines(self) -> list[str]:
+        return super().pair_coeff_lines() + [
+            f"pair_coeff {t} {t} {fmt(self.E)} {fmt(self.nu)} {fmt(self.rho0)} unbreakable"
+            for t in (2, 3)]
+
+    def pair_line(self) -> str:
+        return super().pair_line() + (f" friction {fmt(self.friction)}" if self.friction else "")
+
+    def derived(self) -> dict:
+        d = super().derived()
+        d.update({"approach_time": self.approach_time, "initial_gap": self.initial_gap,
+                  "natoms": self.particles().n,
+                  "force_ratio_eq12": analytic.slope_force_ratio(self.slope_angle, self.friction),
+                  "heave_omega": 2.0 * math.pi / self.foundation_period})
+        return d
+
+    def body(self, ps):
+        e = self.out_every
+        motion, velocity = self.structure_motion()
+        zone_lo = self.sheet_length - self.clamp_columns * self.dx - self.damping_zone
+        zone_hi = self.sheet_length - self.clamp_columns * self.dx
+        rate = self.damping_rate * 2.0 * math.pi / self.foundation_period
+        every = max(1, self.total_steps // self.frames)
+        return (
+            self.header(f"level ice against a {self.slope_angle:g} degree slope")
+            + ["read_data data.lmp",
+               "group ice type 1",
+               "group structure type 2",
+               "group clamp type 3",
+               f"group toprow id {' '.join(map(str, ps.info['top']))}",
+               "group top intersect toprow ice"]
+            + self.styles("ice")
+            + self.foundation_lines("ice", "top")
+            + [f"# absorbing zone before the fixed far end, ramped damping up to {rate:.4g} 1/s",
+               f"fix sponge ice ice/damping x {fmt(zone_lo)} {fmt(zone_hi)} {fmt(rate)}",
+               "# the slope: rigid, closes the bond-free gap fast, then moves at the speed",
+               f"variable xs equal \"{motion}\"",
+               f"variable vs equal \"{velocity}\"",
+               "variable zero equal 0.0",
+               "fix push structure move variable v_xs v_zero NULL v_vs v_zero NULL units box"]
+            + self.damage_computes()
+            + ["# forces of the ice on the structure: resistance (against the motion) and "
+               "vertical (up on the structure = down on the ice)",
+               "compute fs structure reduce sum fx fy",
+               "variable Fh equal -c_fs[1]",
+               "variable Fv equal c_fs[2]",
+               "compute dmax ice reduce max c_s[1]",
+               "compute bonds all reduce sum c_s[6]",
+               "variable t equal time",
+               f"fix hist all ave/time 1 {e} {e} v_t v_xs v_Fh v_Fv f_float c_dmax c_bonds "
+               f"f_sponge f_{FIX_ID}[2] f_{FIX_ID}[1] file forces.dat format ' %.10g'"]
+            + self.thermo(max(1, self.total_steps // 50), " v_xs v_Fh v_Fv c_dmax c_bonds")
+            + [f"dump d all custom {every} dump.ice id type x y z vx vy vz c_s[1] c_s[2] "
+               "c_s[3] c_s[4] c_frag",
+               "dump_modify d sort id",
+               f"run {self.total_steps}"]
+        )
+
+    # ---- evaluation (icecspm run/report/validate icebreaking)
+    def pieces(self, frame) -> reduce.PieceSummary:
+        """Ice pieces broken off the sheet in a dump frame with c_frag: fragments of ice atoms
+        (type 1) not connected to the clamp or the structure, of at least 2 n_thick atoms;
+        lengths are measured in the initial configuration (x extent + dx), so a rotated or
+        submerged piece keeps its length."""
+        ids = frame["id"].astype(int)
+        types = frame["type"].astype(int)
+        labels = frame["c_frag"].astype(int).copy()
+        attached = set(labels[types != 1].tolist())
+        labels[np.isin(labels, list(attached)) | (types != 1)] = 0
+        x0 = self.particles().x[ids - 1]
+        return reduce.pieces_from_fragments(labels, x0, min_atoms=2 * self.n_thick,
+                                            extent=self.dx)
+
+    def evaluate(self, run_dir) -> tuple[list[Row], dict]:
+        """Rows and details of a finished run: piece lengths against Eq. 7, forces against
+        Eqs. 1-2 and 6, the force period against piece length / speed, the paper's figures."""
+        run_dir = Path(run_dir)
+        h = analysis.read_history_columns(run_dir / "forces.dat")
+        frames = read_frames(run_dir / "dump.ice", allow_truncated=True)
+        beam, plate = self.breaking_reference(), self.breaking_reference(plate=True)
+        summary = self.pieces(frames[-1])
+        t, fh, fv = h["v_t"], h["v_Fh"], h["v_Fv"]
+        contact = fv > 0.05 * max(float(fv.max()), 1e-30)
+        details = {"pieces": summary.to_dict(), "time_end": float(t[-1]),
+                   "peak_Fv": float(fv.max()), "peak_Fh": float(fh.max()),
+                   "mean_Fh": float(fh.mean()), "mean_Fv": float(fv.mean()),
+                   "absorbed_energy": float(h["f_sponge"][-1])}
+        eq7 = (f"Eq. 7 x* = pi/(4 lambda), lambda = (k/(4EI))^(1/4), with this run's E = "
+               f"{self.E:.4g} Pa, h = {self.thickness:.4g} m, rho_w g (physics.md §6.1)")
+        res = self.resolution
+        rows = [Row(self.NAME, "pieces broken off the sheet", summary.count, None,
+                    f"fragment IDs of the last frame (t = {t[-1]:.3g} s)", 0.0, res,
+                    kind="info"),
+                Row(self.NAME, "mean piece length [m]", summary.mean_length,
+                    beam.breaking_length, eq7, 0.10, res),
+                Row(self.NAME, "mean piece length vs Eq. 7 with E/(1-nu^2) [m]",
+                    summary.mean_length, plate.breaking_length, "physics.md §6.2 plate "
+                    "modulus (shown beside the beam value)", 0.0, res, kind="info"),
+                Row(self.NAME, "peak vertical force on the slope [N/m]", float(fv.max()),
+                    beam.breaking_force, f"Eq. 6 (static breaking load at sigma_f = sigma_t "
+                    f"= {self.sigma_t:.4g} Pa; the run is dynamic)", 0.0, res, kind="info")]
+        if np.any(contact):
+            ratio = float(np.mean(fh[contact]) / np.mean(fv[contact]))
+            details["mean_Fh_over_Fv_in_contact"] = ratio
+            rows.append(Row(self.NAME, "F_h / F_v while in contact", ratio,
+                            analytic.slope_force_ratio(self.slope_angle, self.friction),
+                            f"Eqs. 1-2 (sin a + mu cos a)/(cos a - mu sin a), a = "
+                            f"{self.slope_angle:g} deg, mu = {self.friction:g}", 0.0, res,
+                            kind="info"))
+        after = t > self.approach_time
+        period = reduce.period_autocorrelation(t[after], fv[after]) if np.any(after) else None
+        details["force_period"] = period
+        if period is not None and summary.count:
+            rows.append(Row(self.NAME, "period of the vertical force [s]", period,
+                            summary.mean_length / self.speed, "mean piece length / speed "
+                            "(validation.md D: one breaking cycle per piece)", 0.15, res))
+        paper = analysis.paper_reference()["level_ice_results"]
+        rows += [Row(self.NAME, "paper: analytic breaking length as printed [m]",
+                     paper["analytic_breaking_length_printed_m"], beam.breaking_length,
+                     "paper Sec. 5.1; cannot follow from Table 1, which gives 14.99 m "
+                     "(physics.md §6.3)", 0.0, res, kind="info"),
+                 Row(self.NAME, "paper: SPH breaking length, elastic foundation [m]",
+                     paper["sph_breaking_length_elastic_foundation_m"], beam.breaking_length,
+                     "paper Sec. 5.1 (parameters unknown, physics.md §6.3)", 0.0, res,
+                     kind="info")]
+        return rows, details
+
+    def figures(self, run_dir) -> list[Path]:
+        """Force histories (paper Figs. 11-12) and stress/integrity snapshots (Figs. 9-10)."""
+        run_dir = Path(run_dir)
+        h = analysis.read_history_columns(run_dir / "forces.dat")
+        fig, axes = new_figure(2, 1, figsize=(8, 5), sharex=True)
+        axes[0].plot(h["v_t"], h["v_Fv"] / 1e3, lw=0.8)
+        axes[0].set_ylabel("vertical force F_v [kN/m]")
+        axes[1].plot(h["v_t"], h["v_Fh"] / 1e3, lw=0.8, color="C1")
+        axes[1].set_ylabel("resistance F_h [kN/m]")
+        axes[1].set_xlabel("time [s]")
+        axes[0].set_title(f"{self.NAME} ({self.resolution}): forces of the ice on the slope")
+        out = [save_figure(fig, run_dir / "forces.png")]
+        frames = read_frames(run_dir / "dump.ice", allow_truncated=True)
+        picks = [frames[k] for k in np.linspace(0, len(frames) - 1, 4).round().astype(int)[1:]]
+        for column, label, name in (("c_s[3]", "von Mises stress [Pa]", "stress.png"),
+                                    ("c_s[2]", "integrity", "integrity.png")):
+            fig, axes = new_figure(len(picks), 1, figsize=(10, 1.9 * len(picks)), sharex=True,
+                                   squeeze=False)
+            for ax, fr in zip(axes[:, 0], picks):
+                ice = fr["type"] != 2
+                sc = ax.scatter(fr["x"][ice], fr["y"][ice], c=fr[column][ice], s=2,
+                                cmap="viridis")
+                ax.scatter(fr["x"][~ice], fr["y"][~ice], c="0.4", s=2)
+                ax.set_aspect("equal")
+                ax.set_title(f"t = {fr.step * self.dt:.2f} s", fontsize=8)
+                fig.colorbar(sc, ax=ax, label=label)
+            out.append(save_figure(fig, run_dir / name))
+        return out
+
+
+@dataclass(frozen=True)
+class FlexuralPulse(FloatingSheet):
+    """A flexural pulse sent down a floating sheet towards its fixed far end, with or without
+    the absorbing zone of fix ice/damping (issue 4: reflected energy with and without).
+
+    A Gaussian vertical load on the free edge, well below the breaking load, puts energy into
+    the sheet; the record is the total (strain + kinetic) energy of the sheet against time.
+    Without the zone the fixed end reflects the waves and the energy stays (less what the
+    artificial viscosity takes); with it, the waves are absorbed.
+    """
+
+    NAME: ClassVar[str] = "absorbing-zone"
+    RESOLUTION_DEFAULTS: ClassVar[dict] = {"quick": {}, "paper": {"n_thick": 8}}
+
+    E: float = param(4.0e9 / 16.0, SRC_QUICK_ICE, lo=0.0, lo_open=True)
+    sigma_t: float = param(2.4e6 / 4.0, SRC_QUICK_ICE, lo=0.0, lo_open=True)
+    sigma_c: float = param(4.0e6 / 4.0, SRC_QUICK_ICE, lo=0.0, lo_open=True)
+    sheet_length: float = param(40.0, "numerical choice: the free sheet spans ~1 wavelength "
+                                "of the pulse's dominant flexural wave", lo=0.0, lo_open=True)
+    correction: str = param("cspm", "numerical choice: first order suffices for the energy "
+                            "balance and is 2.3x cheaper", choices=("cspm", "cspm2", "none"))
+    zone: str = param("yes", "case variant: with or without the absorbing zone",
+                      choices=("yes", "no"))
+    damping_zone: float = param(10.0, SRC_TABLE1 + ": damping_zone_m", lo=0.0, lo_open=True)
+    damping_rate: float = param(2.0, "as icebreaking: 2 x the heave angular frequency",
+                                lo=0.0, lo_open=True)
+    clamp_columns: int = param(2, "as icebreaking: fixed far end, 2 columns", lo=1)
+    pulse_fraction: float = param(0.2, "numerical choice: peak load 0.2 x Eq. 6 (elastic)",
+                                  lo=0.0, hi=0.5, lo_open=True)
+    pulse_width: float = param(0.125, "numerical choice: Gaussian width tau = T_heave/16 "
+                               "(s, as a fraction of the heave period)", lo=0.01, hi=1.0)
+    run_periods: float = param(3.0, "numerical choice: 3 heave periods, many transits of the "
+                               "sheet by the pulse's flexural waves", lo=0.5)
+    out_every: int = param(50, "numerical choice: energy sampling interval [steps]", lo=1)
+
+    @property
+    def pulse_tau(self) -> float:
+        return self.pulse_width * self.foundation_period
+
+    @property
+    def pulse_centre(self) -> float:
+        return 3.0 * self.pulse_tau
+
+    @property
+    def total_steps(self) -> int:
+        return int(math.ceil(self.run_periods * self.foundation_period / self.dt))
+
+    def particles(self) -> ParticleSet:
+        x = self.sheet_positions()
+        ids = self.sheet_ids(x)
+        types = np.where(ids["column"] >= self.n_length - self.clamp_columns, 3, 1)
+        lo, hi = self.box_around(x, 4.0 * self.thickness)
+        n = len(x)
+        return ParticleSet(x=x, v=np.zeros_like(x), types=types, rho=np.full(n, self.rho0),
+                           masses={1: self.mass, 3: self.mass}, box_lo=lo, box_hi=hi,
+                           info={**ids})
+
+    def pair_coeff_lines(self) -> list[str]:
+        return super().pair_coeff_lines() + [
+            f"pair_coeff 3 3 {fmt(self.E)} {fmt(self.nu)} {fmt(self.rho0)} unbreakable"]
+
+    def body(self, ps):
+        e = self.out_every
+        edge = ps.info["edge"]
+        peak = self.pulse_fraction * self.breaking_reference().breaking_force / len(edge)
+        zone_hi = self.sheet_length - self.clamp_columns * self.dx
+        zone_lo = zone_hi - self.damping_zone
+        rate = self.damping_rate * 2.0 * math.pi / self.foundation_period
+        sponge = ([f"fix sponge ice ice/damping x {fmt(zone_lo)} {fmt(zone_hi)} {fmt(rate)}"]
+                  if self.zone == "yes" else ["# no absorbing zone (variant zone = no)"])
+        return (
+            self.header(f"flexural pulse, absorbing zone {self.zone}")
+            + ["read_data data.lmp",
+               "group ice type 1",
+               f"group toprow id {' '.join(map(str, ps.info['top']))}",
+               "group top intersect toprow ice",
+               f"group edge id {' '.join(map(str, edge))}"]
+            + self.styles("ice")
+            + self.foundation_lines("ice", "top")
+            + sponge
+            + [f"variable Fedge equal -{fmt(peak)}*exp(-((time-{fmt(self.pulse_centre)})/"
+               f"{fmt(self.pulse_tau)})^2)",
+               "fix pulse edge addforce 0.0 v_Fedge 0.0",
+               "variable t equal time",
+               f"fix hist all ave/time {e} 1 {e} v_t v_Fedge f_{FIX_ID}[1] f_{FIX_ID}[2] "
+               f"f_{FIX_ID}[3] file energy.dat format ' %.12g'"]
+            + self.thermo(max(1, self.total_steps // 20))
+            + [f"run {self.total_steps}"]
+        )
+
+    def evaluate(self, run_dir) -> tuple[list[Row], dict]:
+        """Energy put in by the pulse (total energy just after it, less the energy before it)
+        and the fraction left, averaged over the last heave period of the run."""
+        h = analysis.read_history_columns(Path(run_dir) / "energy.dat")
+        t, energy = h["v_t"], h[f"f_{FIX_ID}[3]"]
+        before = t <= self.pulse_centre - 2.5 * self.pulse_tau
+        base = float(np.mean(energy[before])) if np.any(before) else float(energy[0])
+        after = np.flatnonzero(t >= self.pulse_centre + 2.5 * self.pulse_tau)
+        if after.size == 0:
+            raise IcecspmError(f"{self.NAME}: {run_dir}: the run ends before the pulse does")
+        energy_in = float(energy[after[0]] - base)
+        late = t >= t[-1] - self.foundation_period
+        left = float(np.mean(energy[late]) - base)
+        details = {"energy_in": energy_in, "energy_left": left,
+                   "energy_left_fraction": left / energy_in, "t": t.tolist(),
+                   "energy": (energy - base).tolist()}
+        row = Row(self.NAME, f"zone {self.zone}: energy left after {self.run_periods:g} heave "
+                  "periods / energy put in", left / energy_in, None, "measured (the pair "
+                  "with and without the zone: icecspm validate absorbing-zone)", 0.0,
+                  self.resolution, kind="info")
+        return [row], details
+
+
+CASES.update({c.NAME: c for c in (FoundationBeam, Icebreaking, FlexuralPulse)})

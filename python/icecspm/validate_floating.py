@@ -1,0 +1,169 @@
+# SPDX-License-Identifier: GPL-2.0-only
+"""Validation of the floating-ice capabilities (validation.md rows B (foundation beam),
+C (breaking load of a floating beam) and D (level ice against a slope)).
+
+Each function runs its case(s) from :mod:`icecspm.floating` into ``out/<name>/...``, takes the
+rows from the case's own ``evaluate`` (the same numbers ``icecspm run`` reports) and writes
+figures and a details JSON beside the run directories.
+"""
+
+from __future__ import annotations
+
+import json
+import sys
+from pathlib import Path
+from typing import TextIO
+
+import numpy as np
+
+from . import analytic
+from .dumps import read_frames
+from .floating import FlexuralPulse, FoundationBeam, Icebreaking
+from .report import Row, new_figure, save_figure
+from .run import run_case
+
+__all__ = ["validate_foundation_beam", "validate_icebreaking", "validate_thickness_sweep",
+           "validate_absorbing_zone", "SWEEP_THICKNESSES"]
+
+#: validation.md D: the thickness sweep h = 0.25, 0.5, 1.0 m
+SWEEP_THICKNESSES = (0.25, 0.5, 1.0)
+#: validation.md D: fitted exponent of L against h, 0.75 +- 0.08
+SWEEP_EXPONENT, SWEEP_TOLERANCE = 0.75, 0.08
+
+
+def _write_details(out: Path, name: str, details: dict) -> None:
+    out.mkdir(parents=True, exist_ok=True)
+    (out / f"{name}.details.json").write_text(json.dumps(details, indent=2, default=float) + "\n")
+
+
+def validate_foundation_beam(resolution: str = "quick", out="runs/validate", nprocs: int = 1,
+                             progress: TextIO | None = sys.stderr) -> list[Row]:
+    """Floating beam under an end load: Hetenyi's w(x) at the edge and at lambda x = pi/4
+    (3%), the breaking load (Eq. 6, 10%) and the crack position (Eq. 7, 10%)."""
+    out = Path(out) / "foundation-beam"
+    case = FoundationBeam.for_resolution(resolution)
+    res = run_case(case, out, nprocs=nprocs, progress=progress)
+    rows, details = case.evaluate(out)
+    details["wall_seconds"] = res.wall_seconds
+    _plot_deflection(case, out, details)
+    _write_details(out, "foundation-beam", details)
+    return rows
+
+
+def _plot_deflection(case: FoundationBeam, out: Path, details: dict) -> None:
+    hold = read_frames(out / "dump.hold")[-1]
+    ps = case.particles()
+    ids = hold["id"].astype(int)
+    x0, y0 = ps.x[ids - 1, 0], ps.x[ids - 1, 1]
+    mid = np.isin(ids, ps.info["mid"])
+    columns = np.unique(np.round(x0[mid] / case.dx, 6))
+    xs = np.array([x0[mid][np.round(x0[mid] / case.dx, 6) == c].mean() for c in columns])
+    ws = np.array([-(hold["y"][mid] - y0[mid])[np.round(x0[mid] / case.dx, 6) == c].mean()
+                   for c in columns])
+    beam = case.breaking_reference()
+    fine = np.linspace(0.0, xs.max(), 400)
+    fig, ax = new_figure(figsize=(7, 3.5))
+    ax.plot(xs, ws * 1e3, ".", ms=3, label="CSPM, mid-thickness particles")
+    ax.plot(fine, analytic.hetenyi_deflection(fine, details["hold_load"], beam.EI, beam.k) * 1e3,
+            "-", lw=1, label="Hetenyi (semi-infinite, end load)")
+    ax.axvline(beam.breaking_length, color="0.6", ls=":", lw=1, label="x* = pi/(4 lambda)")
+    ax.set_xlabel("distance from the loaded edge [m]")
+    ax.set_ylabel("deflection (down) [mm]")
+    ax.set_title(f"foundation beam ({case.resolution}), P = {details['hold_load']:.4g} N/m",
+                 fontsize=9)
+    ax.legend(fontsize=8)
+    save_figure(fig, out / "deflection.png")
+
+
+def validate_icebreaking(resolution: str = "quick", out="runs/validate", nprocs: int = 1,
+                         progress: TextIO | None = sys.stderr) -> list[Row]:
+    """Level ice against the 25 degree slope (paper Sec. 5.1): piece lengths against Eq. 7
+    (10%), the force period against piece length / speed (15%), forces beside Eqs. 1-2 and 6,
+    the paper's figures beside ours; PNGs of the forces, stress and integrity."""
+    out = Path(out) / "icebreaking"
+    case = Icebreaking.for_resolution(resolution)
+    res = run_case(case, out, nprocs=nprocs, progress=progress)
+    rows, details = case.evaluate(out)
+    case.figures(out)
+    details["wall_seconds"] = res.wall_seconds
+    _write_details(out, "icebreaking", details)
+    return rows
+
+
+def sweep_case(resolution: str, thickness: float) -> Icebreaking:
+    """The icebreaking case at ice thickness h with the sheet, the damping zone and the run
+    time scaled with the breaking length (~h^3/4), particles through h unchanged."""
+    base = Icebreaking.for_resolution(resolution)
+    scale = (thickness / base.thickness) ** 0.75
+    return Icebreaking.for_resolution(
+        resolution, thickness=thickness, sheet_length=round(base.sheet_length * scale / (
+            thickness / base.n_thick)) * thickness / base.n_thick,
+        damping_zone=base.damping_zone * scale, run_time=base.run_time * scale)
+
+
+def validate_thickness_sweep(resolution: str = "quick", out="runs/validate", nprocs: int = 1,
+                             progress: TextIO | None = sys.stderr) -> list[Row]:
+    """validation.md D: mean piece length at h = 0.25, 0.5, 1.0 m; the exponent p of the
+    least-squares fit L = c h^p against Eq. 7's 3/4 (0.75 +- 0.08)."""
+    out = Path(out) / "thickness-sweep"
+    details: dict = {}
+    rows: list[Row] = []
+    lengths = []
+    for h in SWEEP_THICKNESSES:
+        case = sweep_case(resolution, h)
+        run_dir = out / f"h{h:g}"
+        res = run_case(case, run_dir, nprocs=nprocs, progress=progress)
+        case_rows, d = case.evaluate(run_dir)
+        d["wall_seconds"] = res.wall_seconds
+        details[f"h={h:g}"] = d
+        mean = d["pieces"]["mean_length"]
+        lengths.append(mean)
+        rows += [Row("thickness-sweep", f"h = {h:g} m: {r.quantity}", r.value, r.reference,
+                     r.reference_source, r.tolerance, resolution, kind=r.kind)
+                 for r in case_rows if r.quantity == "mean piece length [m]"]
+    exponent = None
+    if all(v is not None and v > 0 for v in lengths):
+        exponent = float(np.polyfit(np.log(SWEEP_THICKNESSES), np.log(lengths), 1)[0])
+    details["exponent"] = exponent
+    rows.append(Row("thickness-sweep", "exponent p of L = c h^p", exponent, SWEEP_EXPONENT,
+                    "Eq. 7: L ~ (E h^3/k)^(1/4) ~ h^(3/4) (validation.md D: 0.75 +- 0.08)",
+                    SWEEP_TOLERANCE / SWEEP_EXPONENT, resolution))
+    _write_details(out, "thickness-sweep", details)
+    return rows
+
+
+def validate_absorbing_zone(resolution: str = "quick", out="runs/validate", nprocs: int = 1,
+                            progress: TextIO | None = sys.stderr) -> list[Row]:
+    """A flexural pulse sent down a floating sheet towards its fixed far end, with and
+    without the absorbing zone: the energy left in the free part of the sheet once the pulse
+    has had time to come back, as a fraction of the energy the pulse put in."""
+    out = Path(out) / "absorbing-zone"
+    details: dict = {}
+    fractions = {}
+    rows: list[Row] = []
+    for label, zone in (("with-zone", True), ("without-zone", False)):
+        case = FlexuralPulse.for_resolution(resolution, zone=("yes" if zone else "no"))
+        res = run_case(case, out / label, nprocs=nprocs, progress=progress)
+        case_rows, d = case.evaluate(out / label)
+        d["wall_seconds"] = res.wall_seconds
+        details[label] = d
+        fractions[label] = d["energy_left_fraction"]
+        rows += case_rows
+    rows.append(Row("absorbing-zone", "energy left with the zone / without", fractions[
+        "with-zone"] / fractions["without-zone"], None, "the zone must absorb what the fixed "
+        "end reflects: at most half of the energy left without it (numerical target)", 0.5,
+        resolution, kind="max"))
+    _plot_pulse(out, details)
+    _write_details(out, "absorbing-zone", details)
+    return rows
+
+
+def _plot_pulse(out: Path, details: dict) -> None:
+    fig, ax = new_figure(figsize=(7, 3.5))
+    for label, d in details.items():
+        ax.plot(d["t"], np.asarray(d["energy"]) / max(d["energy_in"], 1e-300), label=label,
+                lw=1)
+    ax.set_xlabel("time [s]")
+    ax.set_ylabel("energy of the free sheet / energy put in")
+    ax.legend(fontsize=8)
+    save_figure(fig, out / "absorbing-zone.png")

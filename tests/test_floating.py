@@ -1,0 +1,91 @@
+# SPDX-License-Identifier: GPL-2.0-only
+"""Floating-ice cases (icecspm.floating): configuration checks, geometry, and the foundation
+fix on a deck at rest (Eq. 22: a sheet placed at its hydrostatic draft is in equilibrium)."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from icecspm import analytic, env
+from icecspm.errors import IcecspmError
+from icecspm.floating import FlexuralPulse, FoundationBeam, Icebreaking
+
+
+def test_bad_values_name_the_field():
+    with pytest.raises(IcecspmError, match=r"a_v = 1.5 out of range; accepted: \[0.0, 1.0\]"):
+        Icebreaking(a_v=1.5)
+    with pytest.raises(IcecspmError, match=r"thickness = -0.5 out of range"):
+        Icebreaking(thickness=-0.5)
+    with pytest.raises(IcecspmError, match="must be < rho_w"):
+        Icebreaking(rho0=1100.0)
+    with pytest.raises(IcecspmError, match="must equal thickness/n_thick"):
+        FoundationBeam(dx=0.3)
+    with pytest.raises(IcecspmError, match="leaves no free sheet"):
+        Icebreaking(sheet_length=10.0)
+
+
+def test_sheet_floats_at_its_draft():
+    case = Icebreaking()
+    x = case.sheet_positions()
+    bottom = x[:, 1].min() - 0.5 * case.dx
+    top = x[:, 1].max() + 0.5 * case.dx
+    assert bottom == pytest.approx(-analytic.ice_draft(case.thickness, case.rho0, case.rho_w))
+    assert top - bottom == pytest.approx(case.thickness)
+    ids = case.sheet_ids(x)
+    assert len(ids["top"]) == case.n_length
+    assert np.allclose(x[ids["top"] - 1, 1], x[:, 1].max())
+
+
+def test_structure_starts_beyond_the_bond_range():
+    """No ice-structure bond at t = 0 (all pairs farther than the support 3h), the face is at
+    the slope angle, and the approach ends with the face touching the ice (gap dx)."""
+    case = Icebreaking()
+    ps = case.particles()
+    ice = ps.x[ps.types != 2]
+    struct = ps.x[ps.types == 2]
+    gap = min(np.min(np.linalg.norm(ice - p, axis=1)) for p in struct)
+    assert gap > 3.0 * case.h
+    face = struct[: len(struct) // 2]
+    slope = np.polyfit(face[:, 0], face[:, 1], 1)[0]
+    assert math.degrees(math.atan(slope)) == pytest.approx(case.slope_angle, abs=1e-9)
+    # after the approach the nearest pair is exactly at the contact range dx
+    moved = struct + np.array([case.approach_distance, 0.0, 0.0])
+    d = np.min(np.linalg.norm(ice[:, None, :] - moved[None, :, :], axis=2))
+    assert d == pytest.approx(case.dx, rel=1e-9)
+
+
+def test_breaking_references_follow_the_case():
+    case = FoundationBeam()
+    beam = case.breaking_reference()
+    EI = case.E * case.thickness**3 / 12.0
+    k = case.rho_w * case.gravity
+    assert beam.breaking_length == pytest.approx(math.pi / 4 * (4 * EI / k) ** 0.25)
+    assert beam.breaking_force == pytest.approx(
+        case.sigma_t * case.thickness**2 * math.exp(math.pi / 4) / (6 * (EI / k) ** 0.25))
+    # the sheet reaches 6/lambda (the end load's deflection has decayed to e^-6)
+    assert case.sheet_length * (k / (4 * EI)) ** 0.25 >= 6.0
+
+
+@pytest.mark.lammps
+@pytest.mark.parametrize("cls", [FoundationBeam, Icebreaking, FlexuralPulse])
+def test_sheet_at_rest_is_in_equilibrium(plugin, cls, tmp_path, monkeypatch):
+    """run 0 of each floating deck: the net foundation force on the sheet (buoyancy +
+    ventilation - weight) vanishes to round-off, and no ventilation acts at rest."""
+    deck = cls().render_deck(tmp_path)
+    text = deck.read_text()
+    (tmp_path / "in0.lmp").write_text(text[:text.index("\nrun ")] + "\nrun 0\n")
+    monkeypatch.chdir(tmp_path)
+    lmp = env.new_lammps()
+    try:
+        lmp.file("in0.lmp")
+        net = lmp.extract_fix("float", 0, 0)
+        weight = lmp.extract_fix("float", 0, 1, 2)
+        vent = lmp.extract_fix("float", 0, 1, 1)
+    finally:
+        lmp.close()
+    assert weight > 0.0
+    assert abs(net) < 1e-12 * weight
+    assert vent == 0.0
