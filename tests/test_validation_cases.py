@@ -83,3 +83,22 @@ def test_three_point_bending(plugin, tmp_path):
     _check("three-point-bending", tmp_path, nprocs=2, known_failures={
         "elastic slope P/deflection": "first-order CSPM bends too softly at 5 particles "
                                       "through the beam's depth (slope -31% of 48EI/L0^3)"})
+
+
+@pytest.mark.slow
+def test_foundation_beam(plugin, tmp_path):
+    # Known limitation, measured: with 4 particles through the thickness the outer particle row
+    # sits at 3/4 of the half thickness, so it reaches sigma_t at 4/3 of Eq. 6's edge load
+    # (measured 1107 N/m against 827.5, +33.8%; deflections +0.15% / -1.8%, crack at +1.3%).
+    _check("foundation-beam", tmp_path, known_failures={
+        "edge load at the first broken bond": "the outer particle row of a 4-row beam sees 3/4 "
+                                              "of the surface stress: breaking load above Eq. 6"})
+
+
+@pytest.mark.slow
+def test_icebreaking(plugin, tmp_path):
+    # Known deviation, measured: at 3 m/s the sheet breaks dynamically, closer to the slope
+    # than the static Eq. 7 (pieces of 3-4.5 m against 7.49 m at the quick parameters).
+    _check("icebreaking", tmp_path, nprocs=2, known_failures={
+        "mean piece length [m]": "dynamic breaking at 3 m/s: pieces shorter than the static "
+                                 "breaking length of Eq. 7"})

@@ -106,8 +106,9 @@ void FixIceFoundation::post_force(int /*vflag*/)
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
     const double z = x[i][vertical];
+    const bool top = (mask[i] & top_groupbit) != 0;
     const double lift = foundation.buoyancy(z);
-    const double vent = (mask[i] & top_groupbit) ? foundation.ventilation_force(z) : 0.0;
+    const double vent = top ? foundation.ventilation_force(z) : 0.0;
     const double mass = atom->rmass_flag ? atom->rmass[i] : atom->mass[atom->type[i]];
     const double weight = apply_weight ? mass * foundation.gravity : 0.0;
     f[i][vertical] += lift + vent - weight;
@@ -115,6 +116,7 @@ void FixIceFoundation::post_force(int /*vflag*/)
     local_totals[1] += vent;
     local_totals[2] += weight;
     if (lift > 0.0) local_totals[3] += 1.0;
+    local_totals[4] += foundation.potential(z, top) + weight * (z - foundation.water_level);
   }
   totals_current = false;
 }

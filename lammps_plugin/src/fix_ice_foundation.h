@@ -9,7 +9,8 @@
 //     + a_v rho_w g A max(0, z_w - (z + dx/2))   for atoms of top-group (ventilation, Eq. 23)
 //     - m g                                                              (weight, unless weight no)
 // with A = dx^(d-1); the maths is in ice_foundation.h. Global scalar: the net vertical force on
-// the group; vector: buoyancy, ventilation, weight (as a downward magnitude), atoms in the water.
+// the group; vector: buoyancy, ventilation, weight (as a downward magnitude), atoms in the water,
+// potential energy of the foundation and the weight.
 
 #ifdef FIX_CLASS
 #else
@@ -33,13 +34,13 @@ class FixIceFoundation : public LAMMPS_NS::Fix {
   double compute_vector(int) override;
 
  private:
-  static constexpr int kTotals = 4;    // buoyancy, ventilation, weight, atoms in the water
+  static constexpr int kTotals = 5;    // buoyancy, ventilation, weight, atoms in the water, energy
   IceFoundation foundation;
   int top_groupbit = 0;
   bool apply_weight = true;
   int vertical = 2;
-  double local_totals[kTotals] = {0.0, 0.0, 0.0, 0.0};
-  double totals[kTotals] = {0.0, 0.0, 0.0, 0.0};
+  double local_totals[kTotals] = {0.0, 0.0, 0.0, 0.0, 0.0};
+  double totals[kTotals] = {0.0, 0.0, 0.0, 0.0, 0.0};
   bool totals_current = false;
 
   void gather_totals();

@@ -66,6 +66,21 @@ struct IceFoundation {
   {
     return ventilation * water_density * gravity * cross_section * top_depth(z);
   }
+
+  // potential energy of the buoyancy (+ ventilation for a top cell) at z, zero with the cell
+  // out of the water: U = rho_w g A int_0^s clamp(s', 0, dx) ds' (+ a_v ... max(0, s' - dx)),
+  // s = z_w - (z - dx/2) the unclamped submerged height, so that -dU/dz = the force above
+  double potential(double z, bool top) const
+  {
+    const double s = water_level - (z - 0.5 * spacing);
+    if (s <= 0.0) return 0.0;
+    const double scale = water_density * gravity * cross_section;
+    const double inside = std::min(s, spacing);
+    const double below = std::max(0.0, s - spacing);
+    double energy = 0.5 * inside * inside + spacing * below;
+    if (top) energy += 0.5 * ventilation * below * below;
+    return scale * energy;
+  }
 };
 
 }    // namespace icecspm

@@ -408,9 +408,10 @@ class Icebreaking(FloatingSheet):
                             "tabulates Eqs. 1-2 for mu = 0-0.15 (set it with --set)", lo=0.0,
                             hi=1.0)
     damping_zone: float = param(10.0, SRC_TABLE1 + ": damping_zone_m", lo=0.0)
-    damping_rate: float = param(2.0, "numerical choice: maximum damping rate = 2 x the heave "
-                                "angular frequency sqrt(rho_w g/(rho_i h)) (measured "
-                                "reflection in docs/fix_ice_damping.rst)", lo=0.0, lo_open=True)
+    damping_rate: float = param(0.5, "numerical choice: maximum damping rate = 0.5 x the heave "
+                                "angular frequency sqrt(rho_w g/(rho_i h)) (measured: at 2 x "
+                                "the sheet cracked in front of the zone, which held it like a "
+                                "support)", lo=0.0, lo_open=True)
     clamp_columns: int = param(2, "numerical choice: fixed far end, 2 particle columns", lo=1)
     structure_layers: int = param(2, "numerical choice: the face row and one row behind it "
                                   "(no penetration at the contact range dx)", lo=2)
@@ -516,10 +517,24 @@ class Icebreaking(FloatingSheet):
         pts = np.vstack(rows)
         return np.column_stack([pts, np.zeros(len(pts))])
 
+    def boundary(self) -> str:
+        """Shrink-wrapped in the plane: a crushed particle thrown out of the rubble (measured:
+        at 15 m/s) must not end the run as a lost atom."""
+        return "s s p"
+
+    @property
+    def zone_bounds(self) -> tuple[float, float]:
+        """x where the absorbing zone starts and where it reaches its full rate (the clamp)."""
+        zone_hi = self.sheet_length - self.clamp_columns * self.dx
+        return zone_hi - self.damping_zone, zone_hi
+
     def particles(self) -> ParticleSet:
         sheet = self.sheet_positions()
         ids = self.sheet_ids(sheet)
-        types = np.where(ids["column"] >= self.n_length - self.clamp_columns, 3, 1)
+        # 1 ice, 3 the clamp (not integrated), 4 the ice of the absorbing zone: unbreakable (a
+        # numerical boundary region; measured: compression waves cracked it at the clamp)
+        types = np.where(sheet[:, 0] >= self.zone_bounds[0], 4, 1)
+        types[ids["column"] >= self.n_length - self.clamp_columns] = 3
         struct = self.structure_positions()
         x = np.vstack([sheet, struct])
         types = np.concatenate([types, np.full(len(struct), 2)])
@@ -532,13 +547,13 @@ class Icebreaking(FloatingSheet):
             lo[2], hi[2] = -0.5 * self.dx, 0.5 * self.dx
         n = len(x)
         return ParticleSet(x=x, v=np.zeros_like(x), types=types, rho=np.full(n, self.rho0),
-                           masses={1: self.mass, 2: self.mass, 3: self.mass}, box_lo=lo,
+                           masses={t: self.mass for t in (1, 2, 3, 4)}, box_lo=lo,
                            box_hi=hi, info={"top": ids["top"], "n_sheet": len(sheet)})
 
     def pair_coeff_lines(self) -> list[str]:
         return super().pair_coeff_lines() + [
             f"pair_coeff {t} {t} {fmt(self.E)} {fmt(self.nu)} {fmt(self.rho0)} unbreakable"
-            for t in (2, 3)]
+            for t in (2, 3, 4)]
 
     def pair_line(self) -> str:
         return super().pair_line() + (f" friction {fmt(self.friction)}" if self.friction else "")
@@ -554,14 +569,14 @@ class Icebreaking(FloatingSheet):
     def body(self, ps):
         e = self.out_every
         motion, velocity = self.structure_motion()
-        zone_lo = self.sheet_length - self.clamp_columns * self.dx - self.damping_zone
-        zone_hi = self.sheet_length - self.clamp_columns * self.dx
+        zone_lo, zone_hi = self.zone_bounds
         rate = self.damping_rate * 2.0 * math.pi / self.foundation_period
         every = max(1, self.total_steps // self.frames)
         return (
             self.header(f"level ice against a {self.slope_angle:g} degree slope")
             + ["read_data data.lmp",
-               "group ice type 1",
+               "# ice = breakable ice (type 1) + the unbreakable ice of the absorbing zone (4)",
+               "group ice type 1 4",
                "group structure type 2",
                "group clamp type 3",
                f"group toprow id {' '.join(map(str, ps.info['top']))}",
@@ -596,17 +611,23 @@ class Icebreaking(FloatingSheet):
     # ---- evaluation (icecspm run/report/validate icebreaking)
     def pieces(self, frame) -> reduce.PieceSummary:
         """Ice pieces broken off the sheet in a dump frame with c_frag: fragments of ice atoms
-        (type 1) not connected to the clamp or the structure, of at least 2 n_thick atoms;
-        lengths are measured in the initial configuration (x extent + dx), so a rotated or
-        submerged piece keeps its length."""
+        (type 1) not connected to the zone, the clamp or the structure that are solid
+        pieces, i.e. hold at least half the atoms of the sheet section they span (crushed
+        rubble, strings of particles, does not count). Lengths are measured in the initial
+        configuration (x extent + dx), so a rotated or submerged piece keeps its length."""
         ids = frame["id"].astype(int)
         types = frame["type"].astype(int)
         labels = frame["c_frag"].astype(int).copy()
         attached = set(labels[types != 1].tolist())
         labels[np.isin(labels, list(attached)) | (types != 1)] = 0
         x0 = self.particles().x[ids - 1]
-        return reduce.pieces_from_fragments(labels, x0, min_atoms=2 * self.n_thick,
-                                            extent=self.dx)
+        found = reduce.pieces_from_fragments(labels, x0, min_atoms=2 * self.n_thick,
+                                             extent=self.dx)
+        solid = tuple(p for p in found.pieces
+                      if p.n_atoms >= 0.5 * self.n_thick * p.length / self.dx)
+        return reduce.PieceSummary(pieces=solid, crushed_atoms=found.crushed_atoms,
+                                   ignored_fragments=found.ignored_fragments
+                                   + len(found.pieces) - len(solid))
 
     def evaluate(self, run_dir) -> tuple[list[Row], dict]:
         """Rows and details of a finished run: piece lengths against Eq. 7, forces against
@@ -716,14 +737,14 @@ class FlexuralPulse(FloatingSheet):
     zone: str = param("yes", "case variant: with or without the absorbing zone",
                       choices=("yes", "no"))
     damping_zone: float = param(10.0, SRC_TABLE1 + ": damping_zone_m", lo=0.0, lo_open=True)
-    damping_rate: float = param(2.0, "as icebreaking: 2 x the heave angular frequency",
+    damping_rate: float = param(0.5, "as icebreaking: 0.5 x the heave angular frequency",
                                 lo=0.0, lo_open=True)
     clamp_columns: int = param(2, "as icebreaking: fixed far end, 2 columns", lo=1)
     pulse_fraction: float = param(0.2, "numerical choice: peak load 0.2 x Eq. 6 (elastic)",
                                   lo=0.0, hi=0.5, lo_open=True)
     pulse_width: float = param(0.125, "numerical choice: Gaussian width tau = T_heave/16 "
                                "(s, as a fraction of the heave period)", lo=0.01, hi=1.0)
-    run_periods: float = param(3.0, "numerical choice: 3 heave periods, many transits of the "
+    run_periods: float = param(2.0, "numerical choice: 2 heave periods, many transits of the "
                                "sheet by the pulse's flexural waves", lo=0.5)
     out_every: int = param(50, "numerical choice: energy sampling interval [steps]", lo=1)
 
@@ -772,21 +793,24 @@ class FlexuralPulse(FloatingSheet):
             + self.styles("ice")
             + self.foundation_lines("ice", "top")
             + sponge
-            + [f"variable Fedge equal -{fmt(peak)}*exp(-((time-{fmt(self.pulse_centre)})/"
-               f"{fmt(self.pulse_tau)})^2)",
+            + ["# Gaussian pulse; (...)^2 in parentheses: LAMMPS binds unary minus before ^",
+               f"variable Fedge equal -{fmt(peak)}*exp(-(((time-{fmt(self.pulse_centre)})/"
+               f"{fmt(self.pulse_tau)})^2))",
                "fix pulse edge addforce 0.0 v_Fedge 0.0",
                "variable t equal time",
+               "# energy of the sheet: strain + kinetic (fix cspm/solid) + foundation potential",
+               f"variable energy equal f_{FIX_ID}[3]+f_float[5]",
                f"fix hist all ave/time {e} 1 {e} v_t v_Fedge f_{FIX_ID}[1] f_{FIX_ID}[2] "
-               f"f_{FIX_ID}[3] file energy.dat format ' %.12g'"]
+               f"f_{FIX_ID}[3] f_float[5] v_energy file energy.dat format ' %.12g'"]
             + self.thermo(max(1, self.total_steps // 20))
             + [f"run {self.total_steps}"]
         )
 
     def evaluate(self, run_dir) -> tuple[list[Row], dict]:
-        """Energy put in by the pulse (total energy just after it, less the energy before it)
-        and the fraction left, averaged over the last heave period of the run."""
+        """Energy put in by the pulse (strain + kinetic + foundation potential just after it,
+        less the same before it) and the fraction left, averaged over the last heave period."""
         h = analysis.read_history_columns(Path(run_dir) / "energy.dat")
-        t, energy = h["v_t"], h[f"f_{FIX_ID}[3]"]
+        t, energy = h["v_t"], h["v_energy"]
         before = t <= self.pulse_centre - 2.5 * self.pulse_tau
         base = float(np.mean(energy[before])) if np.any(before) else float(energy[0])
         after = np.flatnonzero(t >= self.pulse_centre + 2.5 * self.pulse_tau)

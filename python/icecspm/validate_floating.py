@@ -150,9 +150,9 @@ def validate_absorbing_zone(resolution: str = "quick", out="runs/validate", npro
         fractions[label] = d["energy_left_fraction"]
         rows += case_rows
     rows.append(Row("absorbing-zone", "energy left with the zone / without", fractions[
-        "with-zone"] / fractions["without-zone"], None, "the zone must absorb what the fixed "
-        "end reflects: at most half of the energy left without it (numerical target)", 0.5,
-        resolution, kind="max"))
+        "with-zone"] / fractions["without-zone"], None, "measured; validation.md sets no "
+        "target (issue 4: show the measurement with and without)", 0.0, resolution,
+        kind="info"))
     _plot_pulse(out, details)
     _write_details(out, "absorbing-zone", details)
     return rows

@@ -81,6 +81,18 @@ int main()
   check(std::fabs(f.ventilation_force(-0.35) - 1025.0 * 9.81 * 0.1 * 0.3) < 1e-9,
         "ventilation of a top cell 0.3 m under", f.ventilation_force(-0.35), 1025.0 * 9.81 * 0.03);
 
+  // the potential energy is the force's potential: -dU/dz = F by central differences
+  for (bool top : {false, true}) {
+    double worst = 0.0;
+    for (int k = -60; k <= 60; k++) {
+      const double z = 0.0123 * k, step = 1e-6;
+      const double force = f.buoyancy(z) + (top ? f.ventilation_force(z) : 0.0);
+      const double slope = -(f.potential(z + step, top) - f.potential(z - step, top)) / (2 * step);
+      worst = std::max(worst, std::fabs(slope - force) / (1025.0 * 9.81 * 0.01));
+    }
+    check(worst < 1e-6, top ? "potential of a top cell" : "potential of a cell", worst, 0.0);
+  }
+
   std::printf("%d passed, %d failed\n", passed, failed);
   return failed == 0 ? 0 : 1;
 }
