@@ -609,12 +609,27 @@ class Icebreaking(FloatingSheet):
         )
 
     # ---- evaluation (icecspm run/report/validate icebreaking)
-    def pieces(self, frame) -> reduce.PieceSummary:
-        """Ice pieces broken off the sheet in a dump frame with c_frag: fragments of ice atoms
-        (type 1) not connected to the zone, the clamp or the structure that are solid
-        pieces, i.e. hold at least half the atoms of the sheet section they span (crushed
-        rubble, strings of particles, does not count). Lengths are measured in the initial
-        configuration (x extent + dx), so a rotated or submerged piece keeps its length."""
+    def waterline_reach(self, t: float) -> float:
+        """x where the slope face crosses the water level at time t (initial frame)."""
+        ta, tr, v = self.approach_time, self.ramp_time, self.speed
+        moved = self.approach_distance
+        if t > ta:
+            ramp = min(t - ta, tr)
+            moved += 0.5 * v * ramp * ramp / tr if tr > 0 else 0.0
+            moved += v * max(0.0, t - ta - tr)
+        x_face = 0.5 * self.dx - self.initial_gap / math.sin(self.angle)
+        return x_face - self.contact_height / math.tan(self.angle) + moved
+
+    def pieces(self, frame, t: float | None = None) -> tuple[reduce.PieceSummary, int]:
+        """Ice pieces broken off by the slope in a dump frame with c_frag (at time t), and
+        the number of other solid pieces (cracked off ahead of the slope).
+
+        A piece is a fragment of ice atoms (type 1) not connected to the zone, the clamp or
+        the structure that is solid, i.e. holds at least half the atoms of the sheet section
+        it spans (crushed rubble and strings of particles do not count), and that the slope
+        has reached: it starts (initially) before the face's waterline at time t. Lengths
+        are measured in the initial configuration (x extent + dx), so a rotated or
+        submerged piece keeps its length."""
         ids = frame["id"].astype(int)
         types = frame["type"].astype(int)
         labels = frame["c_frag"].astype(int).copy()
@@ -623,11 +638,13 @@ class Icebreaking(FloatingSheet):
         x0 = self.particles().x[ids - 1]
         found = reduce.pieces_from_fragments(labels, x0, min_atoms=2 * self.n_thick,
                                              extent=self.dx)
-        solid = tuple(p for p in found.pieces
-                      if p.n_atoms >= 0.5 * self.n_thick * p.length / self.dx)
-        return reduce.PieceSummary(pieces=solid, crushed_atoms=found.crushed_atoms,
-                                   ignored_fragments=found.ignored_fragments
-                                   + len(found.pieces) - len(solid))
+        solid = [p for p in found.pieces if p.n_atoms >= 0.5 * self.n_thick * p.length / self.dx]
+        reach = self.waterline_reach(self.run_time if t is None else t)
+        reached = tuple(p for p in solid if p.x_min < reach)
+        summary = reduce.PieceSummary(pieces=reached, crushed_atoms=found.crushed_atoms,
+                                      ignored_fragments=found.ignored_fragments
+                                      + len(found.pieces) - len(solid))
+        return summary, len(solid) - len(reached)
 
     def evaluate(self, run_dir) -> tuple[list[Row], dict]:
         """Rows and details of a finished run: piece lengths against Eq. 7, forces against
@@ -636,19 +653,24 @@ class Icebreaking(FloatingSheet):
         h = analysis.read_history_columns(run_dir / "forces.dat")
         frames = read_frames(run_dir / "dump.ice", allow_truncated=True)
         beam, plate = self.breaking_reference(), self.breaking_reference(plate=True)
-        summary = self.pieces(frames[-1])
         t, fh, fv = h["v_t"], h["v_Fh"], h["v_Fv"]
+        t_last = frames[-1].step * self.dt
+        summary, ahead = self.pieces(frames[-1], t_last)
         contact = fv > 0.05 * max(float(fv.max()), 1e-30)
-        details = {"pieces": summary.to_dict(), "time_end": float(t[-1]),
+        details = {"pieces": summary.to_dict(), "pieces_ahead_of_the_slope": ahead,
+                   "waterline_reach": self.waterline_reach(t_last), "time_end": float(t[-1]),
                    "peak_Fv": float(fv.max()), "peak_Fh": float(fh.max()),
                    "mean_Fh": float(fh.mean()), "mean_Fv": float(fv.mean()),
                    "absorbed_energy": float(h["f_sponge"][-1])}
         eq7 = (f"Eq. 7 x* = pi/(4 lambda), lambda = (k/(4EI))^(1/4), with this run's E = "
                f"{self.E:.4g} Pa, h = {self.thickness:.4g} m, rho_w g (physics.md §6.1)")
         res = self.resolution
-        rows = [Row(self.NAME, "pieces broken off the sheet", summary.count, None,
-                    f"fragment IDs of the last frame (t = {t[-1]:.3g} s)", 0.0, res,
+        rows = [Row(self.NAME, "pieces broken off by the slope", summary.count, None,
+                    f"fragment IDs of the last frame (t = {t_last:.3g} s)", 0.0, res,
                     kind="info"),
+                Row(self.NAME, "pieces cracked off ahead of the slope", ahead, None,
+                    "fragment IDs of the last frame: solid pieces the slope has not reached "
+                    "(cracks away from the contact)", 0.0, res, kind="info"),
                 Row(self.NAME, "mean piece length [m]", summary.mean_length,
                     beam.breaking_length, eq7, 0.10, res),
                 Row(self.NAME, "mean piece length vs Eq. 7 with E/(1-nu^2) [m]",
@@ -697,16 +719,20 @@ class Icebreaking(FloatingSheet):
         out = [save_figure(fig, run_dir / "forces.png")]
         frames = read_frames(run_dir / "dump.ice", allow_truncated=True)
         picks = [frames[k] for k in np.linspace(0, len(frames) - 1, 4).round().astype(int)[1:]]
-        for column, label, name in (("c_s[3]", "von Mises stress [Pa]", "stress.png"),
-                                    ("c_s[2]", "integrity", "integrity.png")):
-            fig, axes = new_figure(len(picks), 1, figsize=(10, 1.9 * len(picks)), sharex=True,
-                                   squeeze=False)
+        # colour range: up to sigma_c (the stored stress of crushed atoms grows without use)
+        for column, label, name, top in (("c_s[3]", "von Mises stress [Pa]", "stress.png",
+                                          self.sigma_c),
+                                         ("c_s[2]", "integrity", "integrity.png", 1.0)):
+            fig, axes = new_figure(len(picks), 1, figsize=(10, 1.9 * len(picks)), squeeze=False)
             for ax, fr in zip(axes[:, 0], picks):
                 ice = fr["type"] != 2
                 sc = ax.scatter(fr["x"][ice], fr["y"][ice], c=fr[column][ice], s=2,
-                                cmap="viridis")
+                                cmap="viridis", vmin=0.0, vmax=top)
                 ax.scatter(fr["x"][~ice], fr["y"][~ice], c="0.4", s=2)
                 ax.set_aspect("equal")
+                # the sheet and the slope; particles thrown far out of the rubble are cut off
+                ax.set_xlim(self.waterline_reach(0.0) - 2.0 * self.thickness, self.sheet_length)
+                ax.set_ylim(-self.draft - 3.0 * self.thickness, 2.0 * self.thickness)
                 ax.set_title(f"t = {fr.step * self.dt:.2f} s", fontsize=8)
                 fig.colorbar(sc, ax=ax, label=label)
             out.append(save_figure(fig, run_dir / name))
@@ -742,8 +768,9 @@ class FlexuralPulse(FloatingSheet):
     clamp_columns: int = param(2, "as icebreaking: fixed far end, 2 columns", lo=1)
     pulse_fraction: float = param(0.2, "numerical choice: peak load 0.2 x Eq. 6 (elastic)",
                                   lo=0.0, hi=0.5, lo_open=True)
-    pulse_width: float = param(0.125, "numerical choice: Gaussian width tau = T_heave/16 "
-                               "(s, as a fraction of the heave period)", lo=0.01, hi=1.0)
+    pulse_width: float = param(0.03, "measured: Gaussian width tau = 0.03 x the heave period "
+                               "(flexural waves well above the heave frequency travel; at "
+                               "0.125 the energy stayed at the edge)", lo=0.01, hi=1.0)
     run_periods: float = param(2.0, "numerical choice: 2 heave periods, many transits of the "
                                "sheet by the pulse's flexural waves", lo=0.5)
     out_every: int = param(50, "numerical choice: energy sampling interval [steps]", lo=1)
