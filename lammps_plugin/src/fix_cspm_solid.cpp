@@ -78,6 +78,7 @@ FixCSPMSolid::~FixCSPMSolid()
   memory->destroy(xsph);
   memory->destroy(rho_prev);
   memory->destroy(damage_);
+  memory->destroy(reference_x);
   memory->destroy(initial_weight);
   memory->destroy(npartner);
   memory->destroy(partner_tag);
@@ -90,6 +91,11 @@ FixCSPMSolid::~FixCSPMSolid()
 double FixCSPMSolid::atom_mass(int i) const
 {
   return atom->rmass_flag ? atom->rmass[i] : atom->mass[atom->type[i]];
+}
+
+void FixCSPMSolid::set_reference_position(int i)
+{
+  domain->unmap(atom->x[i], atom->image[i], reference_x[i]);
 }
 
 int FixCSPMSolid::setmask()
@@ -118,9 +124,11 @@ void FixCSPMSolid::init()
                  kStyle, atom->tag[i], atom->rho[i]);
   }
   // before the first integrated step the state has no history: the velocity at force time is
-  // v, and the gradient volumes use the current density
+  // v, the gradient volumes use the current density, and the current positions are the
+  // reference configuration (hourglass control)
   if (steps_integrated == 0.0) {
     for (int i = 0; i < nlocal; i++) {
+      set_reference_position(i);
       if (!pair->is_solid_type(type[i])) continue;
       for (int k = 0; k < 3; k++) atom->vest[i][k] = atom->v[i][k];
       rho_prev[i] = atom->rho[i];
@@ -248,7 +256,7 @@ void FixCSPMSolid::energies(double &strain, double &kinetic)
       for (int k = 0; k < 6; k++) degraded[k] = keep * stress[i][k];
       double p = mat.pressure(rho[i]);
       if (p < 0.0) p *= keep;
-      local[0] += m / rho[i] * mat.strain_energy_density(degraded, p);
+      local[0] += m / rho[i] * mat.strain_energy_density(degraded, p) + pair->hourglass_energy(i);
       local[1] += 0.5 * m * (v[i][0] * v[i][0] + v[i][1] * v[i][1] + v[i][2] * v[i][2]);
     }
   }
@@ -285,6 +293,7 @@ void FixCSPMSolid::grow_arrays(int nmax)
   memory->grow(xsph, nmax, 3, "cspm/solid:xsph");
   memory->grow(rho_prev, nmax, "cspm/solid:rho_prev");
   memory->grow(damage_, nmax, "cspm/solid:damage");
+  memory->grow(reference_x, nmax, 3, "cspm/solid:reference_x");
   memory->grow(initial_weight, nmax, "cspm/solid:initial_weight");
   memory->grow(npartner, nmax, "cspm/solid:npartner");
   const int columns = partner_capacity > 0 ? partner_capacity : 1;
@@ -367,6 +376,7 @@ void FixCSPMSolid::copy_arrays(int i, int j, int /*delflag*/)
   for (int k = 0; k < 3; k++) xsph[j][k] = xsph[i][k];
   rho_prev[j] = rho_prev[i];
   damage_[j] = damage_[i];
+  for (int k = 0; k < 3; k++) reference_x[j][k] = reference_x[i][k];
   initial_weight[j] = initial_weight[i];
   npartner[j] = npartner[i];
   for (int k = 0; k < npartner[i]; k++) {
@@ -382,11 +392,12 @@ void FixCSPMSolid::set_arrays(int i)
   for (int k = 0; k < 3; k++) xsph[i][k] = 0.0;
   rho_prev[i] = atom->rho ? atom->rho[i] : 0.0;
   damage_[i] = 0.0;
+  set_reference_position(i);
   initial_weight[i] = 0.0;
   npartner[i] = 0;
 }
 
-// layout shared by exchange and restart: s[6], rho_prev, damage, initial weight, npartner,
+// layout shared by exchange and restart: s[6], rho_prev, damage, X[3], initial weight, npartner,
 // then npartner (ID, r0, weight) triples
 int FixCSPMSolid::pack_exchange(int i, double *buf)
 {
@@ -394,6 +405,7 @@ int FixCSPMSolid::pack_exchange(int i, double *buf)
   for (int k = 0; k < 6; k++) buf[m++] = stress[i][k];
   buf[m++] = rho_prev[i];
   buf[m++] = damage_[i];
+  for (int k = 0; k < 3; k++) buf[m++] = reference_x[i][k];
   buf[m++] = initial_weight[i];
   buf[m++] = npartner[i];
   for (int k = 0; k < npartner[i]; k++) {
@@ -410,6 +422,7 @@ int FixCSPMSolid::unpack_exchange(int nlocal, double *buf)
   for (int k = 0; k < 6; k++) stress[nlocal][k] = buf[m++];
   rho_prev[nlocal] = buf[m++];
   damage_[nlocal] = buf[m++];
+  for (int k = 0; k < 3; k++) reference_x[nlocal][k] = buf[m++];
   initial_weight[nlocal] = buf[m++];
   npartner[nlocal] = static_cast<int>(buf[m++]);
   for (int k = 0; k < npartner[nlocal]; k++) {
@@ -468,7 +481,7 @@ void FixCSPMSolid::restart(char *buf)
 
 double FixCSPMSolid::memory_usage()
 {
-  return static_cast<double>(atom->nmax) * (13 + kValuesPerBond * std::max(partner_capacity, 1)) * sizeof(double);
+  return static_cast<double>(atom->nmax) * (16 + kValuesPerBond * std::max(partner_capacity, 1)) * sizeof(double);
 }
 
 }    // namespace icecspm

@@ -2,7 +2,9 @@
 // icecspm: fix cspm/solid -- per-atom state and time integration of the CSPM solid.
 //
 // Owns the deviatoric stress s (6 components), the density of the previous step (the volumes
-// of the last gradient pass), the XSPH velocity, the damage D and, with damage on, the bonds:
+// of the last gradient pass), the XSPH velocity, the damage D, the reference position X (the
+// unwrapped position at the start of the first run, for the hourglass control of the pair
+// style) and, with damage on, the bonds:
 // the intact initial ice-ice neighbours of each atom (partner IDs and reference weights
 // V_j W(r0_ij) for the integrity). Migrates them with their atoms and writes them to restart
 // files. Integrates the atoms of its group (paper Eq. 12, velocity Verlet):
@@ -61,6 +63,7 @@ class FixCSPMSolid : public LAMMPS_NS::Fix {
   double **xsph_velocity() { return xsph; }
   double *previous_density() { return rho_prev; }
   double *damage() { return damage_; }
+  double **reference_positions() { return reference_x; }
 
   // bonds
   bool bonds_ready() const { return bonds_built != 0.0; }
@@ -80,13 +83,14 @@ class FixCSPMSolid : public LAMMPS_NS::Fix {
   double integrity(int i) const;
 
  private:
-  static constexpr int kStateValues = 10;    // s[6], rho_prev, damage, initial weight, npartner
+  static constexpr int kStateValues = 13;    // s[6], rho_prev, damage, X[3], initial weight, npartner
   static constexpr int kValuesPerBond = 3;   // partner ID, r0, weight
 
   double **stress = nullptr;
   double **xsph = nullptr;
   double *rho_prev = nullptr;
   double *damage_ = nullptr;
+  double **reference_x = nullptr;      // X_i: unwrapped position before the first step
   double *initial_weight = nullptr;    // sum_j V_j W(r0_ij) over the initial partners
   int *npartner = nullptr;
   LAMMPS_NS::tagint **partner_tag = nullptr;
@@ -100,6 +104,7 @@ class FixCSPMSolid : public LAMMPS_NS::Fix {
   PairCSPMSolid *pair = nullptr;
 
   double atom_mass(int i) const;
+  void set_reference_position(int i);
   void set_partner_capacity(int capacity);
   void check_state(const char *where);
   void energies(double &strain, double &kinetic);

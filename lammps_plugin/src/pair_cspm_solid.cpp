@@ -32,9 +32,10 @@ namespace {
 constexpr int kForwardState = 14;    // rho, s[6], A^{-1}[6], damage
 constexpr int kForwardQuadratic = 3 * kMaxQuadraticTerms;    // cspm2 gradient rows
 const char *const kStyle = "pair_style cspm/solid";
+constexpr double kMaxHourglassCoeff = 1.0;    // above it the penalty would need its own time-step bound
 constexpr int kArgSmoothingLength = 0;    // index of h among the pair_style arguments
-constexpr int kRestartInts = 11;
-constexpr int kRestartReals = 13;
+constexpr int kRestartInts = 12;
+constexpr int kRestartReals = 14;
 }    // namespace
 
 PairCSPMSolid::PairCSPMSolid(LAMMPS *lmp) : Pair(lmp)
@@ -44,7 +45,7 @@ PairCSPMSolid::PairCSPMSolid(LAMMPS *lmp) : Pair(lmp)
   one_coeff = 0;
   manybody_flag = 1;
   no_virial_fdotr_compute = 1;
-  comm_forward = kForwardState + kForwardQuadratic;
+  comm_forward = kForwardState + kForwardQuadratic + kHourglassMapValues;
   comm_reverse = 0;
 }
 
@@ -66,6 +67,10 @@ PairCSPMSolid::~PairCSPMSolid()
   memory->destroy(volume_of);
   memory->destroy(inverse_density);
   memory->destroy(fragment_label);
+  memory->destroy(displacement);
+  memory->destroy(hourglass_map);
+  memory->destroy(hourglass_stiffness);
+  memory->destroy(hourglass_energy_of);
 }
 
 void PairCSPMSolid::allocate()
@@ -120,6 +125,8 @@ void PairCSPMSolid::settings(int narg, char **arg)
   bond_break = BondBreak::ANY;
   contact_scale = 1.0;
   stretch_given = 0.0;
+  hourglass_coeff = 0.0;
+  hourglass_fit = HourglassFit::LINEAR;
   bool rankine = false;
   double sigma_t = 0.0, sigma_c = 0.0;
 
@@ -246,10 +253,22 @@ void PairCSPMSolid::settings(int narg, char **arg)
       if (!(contact_scale > 0.0) || contact_scale > 100.0)
         error->all(FLERR, iarg + 1, "{}: contact stiffness scale must be in (0, 100], got {}", kStyle, arg[iarg + 1]);
       iarg += 2;
+    } else if (keyword == "hourglass") {
+      need(iarg, 2, keyword);
+      hourglass_coeff = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (!(hourglass_coeff >= 0.0) || hourglass_coeff > kMaxHourglassCoeff)
+        error->all(FLERR, iarg + 1, "{}: hourglass coefficient C must be in [0, {}] (0: off), got {}",
+                   kStyle, kMaxHourglassCoeff, arg[iarg + 1]);
+      const std::string fit = arg[iarg + 2];
+      if (fit == "linear") hourglass_fit = HourglassFit::LINEAR;
+      else if (fit == "quadratic") hourglass_fit = HourglassFit::QUADRATIC;
+      else error->all(FLERR, iarg + 2, "{}: hourglass fit must be linear or quadratic, got {}", kStyle, fit);
+      iarg += 3;
     } else {
       error->all(FLERR, iarg,
                  "{}: unknown keyword {} (accepted: form, viscosity, artstress, xsph, plane, "
-                 "correction, eigmin, reinit, damage, rankine, growth, break, stretch, contact)", kStyle, keyword);
+                 "correction, eigmin, reinit, damage, rankine, growth, break, stretch, contact, "
+                 "hourglass)", kStyle, keyword);
     }
   }
   if (!damage_on && (rankine || damage_growth != DamageGrowth::INSTANT || bond_break != BondBreak::ANY ||
@@ -365,7 +384,15 @@ void PairCSPMSolid::grow_work_arrays()
   memory->destroy(volume_of);
   memory->destroy(inverse_density);
   memory->destroy(fragment_label);
+  memory->destroy(displacement);
+  memory->destroy(hourglass_map);
+  memory->destroy(hourglass_stiffness);
+  memory->destroy(hourglass_energy_of);
   memory->create(fragment_label, nmax_alloc, "cspm/solid:fragment_label");
+  memory->create(displacement, nmax_alloc, 3, "cspm/solid:displacement");
+  memory->create(hourglass_map, nmax_alloc, kHourglassMapValues, "cspm/solid:hourglass_map");
+  memory->create(hourglass_stiffness, nmax_alloc, "cspm/solid:hourglass_stiffness");
+  memory->create(hourglass_energy_of, nmax_alloc, "cspm/solid:hourglass_energy");
   memory->create(mass_of, nmax_alloc, "cspm/solid:mass_of");
   memory->create(volume_of, nmax_alloc, "cspm/solid:volume_of");
   memory->create(inverse_density, nmax_alloc, "cspm/solid:inverse_density");
@@ -406,6 +433,8 @@ void PairCSPMSolid::compute(int eflag, int vflag)
     comm->forward_comm(this, 1);
   }
 
+  if (hourglass_coeff > 0.0) update_displacements();
+
   const double *density_for_volume = atom->rho;
   if (!advance) {
     const double *rho_prev = fix->previous_density();
@@ -419,7 +448,8 @@ void PairCSPMSolid::compute(int eflag, int vflag)
   if (advance && damage_on) update_damage();
 
   comm_mode = CommMode::STATE;
-  comm->forward_comm(this, kForwardState + (correction == Correction::CSPM2 ? kForwardQuadratic : 0));
+  comm->forward_comm(this, kForwardState + (correction == Correction::CSPM2 ? kForwardQuadratic : 0) +
+                               (hourglass_coeff > 0.0 ? kHourglassMapValues : 0));
 
   prepare_stress();
   pass_forces(advance);
@@ -558,11 +588,17 @@ void PairCSPMSolid::pass_gradients(const double *density, bool advance)
   kernels_begin.assign(nlocal, 0);
   kernels_end.assign(nlocal, 0);
   neighbour_kernels.clear();
+  const bool with_hourglass = hourglass_coeff > 0.0;
+  hourglass_begin.assign(nlocal, 0);
+  hourglass_end.assign(nlocal, 0);
+  hourglass_pairs.clear();
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
     const int itype = type[i];
     kernels_begin[i] = kernels_end[i] = static_cast<int>(neighbour_kernels.size());
+    hourglass_begin[i] = hourglass_end[i] = static_cast<int>(hourglass_pairs.size());
     if (!solid_type[itype]) continue;
+    if (with_hourglass) fit_hourglass_map(i);
     double A[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
     double B[3][3] = {{0.0}};
     double xs[3] = {0.0, 0.0, 0.0};
@@ -686,6 +722,11 @@ void PairCSPMSolid::prepare_stress()
     }
     if (artstress_eps > 0.0)
       artificial_stress(sigma, rho[i], artstress_eps, artstress_principal, dim, artificial[i]);
+    if (hourglass_coeff > 0.0) {
+      const double h = kernel.smoothing_length();
+      hourglass_stiffness[i] = hourglass_coeff * materials[type[i]].youngs_modulus * (1.0 - damage[i]) *
+          reference_volume(i) / (h * h);
+    }
   }
 }
 
@@ -865,6 +906,7 @@ void PairCSPMSolid::pass_forces(bool advance)
     f[i][0] += mi * acc[0] + contact[0];
     f[i][1] += mi * acc[1] + contact[1];
     f[i][2] += mi * acc[2] + contact[2];
+    if (hourglass_coeff > 0.0) add_hourglass_forces(i, bonded, f[i]);
 
     const double speed = std::sqrt(v[i][0] * v[i][0] + v[i][1] * v[i][1] + v[i][2] * v[i][2]);
     const double signal = mat_i.longitudinal_speed + speed +
@@ -872,6 +914,115 @@ void PairCSPMSolid::pass_forces(bool advance)
     const double dt_i = cfl_number * h / signal;
     if (dt_i < dt_stable_local) dt_stable_local = dt_i;
   }
+}
+
+/* ---------------------------------------------------------------------------------------------
+   hourglass control (hourglass_control.h): displacements, per-atom fit, penalty forces
+------------------------------------------------------------------------------------------------ */
+
+double PairCSPMSolid::reference_volume(int i) const
+{
+  return mass_of[i] / materials[atom->type[i]].reference_density;
+}
+
+// u_i = x_i (unwrapped with the image flags) - X_i for owned atoms, then to the ghosts, so
+// that X_ij = x_ij - (u_j - u_i) is the reference vector of the very image j of the pair
+void PairCSPMSolid::update_displacements()
+{
+  double **x = atom->x;
+  imageint *image = atom->image;
+  int *type = atom->type;
+  double **reference = fix->reference_positions();
+  const int nlocal = atom->nlocal;
+  for (int i = 0; i < nlocal; i++) {
+    if (!solid_type[type[i]]) {
+      displacement[i][0] = displacement[i][1] = displacement[i][2] = 0.0;
+      continue;
+    }
+    double unwrapped[3];
+    domain->unmap(x[i], image[i], unwrapped);
+    for (int k = 0; k < 3; k++) displacement[i][k] = unwrapped[k] - reference[i][k];
+  }
+  comm_mode = CommMode::DISPLACEMENT;
+  comm->forward_comm(this, 3);
+}
+
+// reference neighbours of owned atom i (cached for pass 2) and its least-squares map G_i
+void PairCSPMSolid::fit_hourglass_map(int i)
+{
+  double **x = atom->x;
+  int *type = atom->type;
+  const int dim = domain->dimension;
+  const double support_sq = kernel.support_radius() * kernel.support_radius();
+  const double inv_h = 1.0 / kernel.smoothing_length();
+  const int *jlist = list->firstneigh[i];
+  const int jnum = list->numneigh[i];
+  const char *bonded = bond_slots(i);
+  const double *u_i = displacement[i];
+  HourglassFitter fitter(dim, hourglass_fit);
+  for (int jj = 0; jj < jnum; jj++) {
+    const int j = jlist[jj] & NEIGHMASK;
+    if (!solid_type[type[j]]) continue;
+    if (bonded && !bonded[jj]) continue;
+    const double x_rel[3] = {x[j][0] - x[i][0], x[j][1] - x[i][1], x[j][2] - x[i][2]};
+    const double *u_j = displacement[j];
+    const double X[3] = {x_rel[0] - (u_j[0] - u_i[0]), x_rel[1] - (u_j[1] - u_i[1]),
+                         x_rel[2] - (u_j[2] - u_i[2])};
+    const double r0_sq = X[0] * X[0] + X[1] * X[1] + X[2] * X[2];
+    if (r0_sq >= support_sq || r0_sq == 0.0) continue;
+    const double w = kernel.value(std::sqrt(r0_sq));
+    hourglass_pairs.push_back({j, jj, w, {X[0], X[1], X[2]}});
+    double q[kMaxHourglassTerms];
+    hourglass_basis(X, inv_h, dim, hourglass_fit, q);
+    fitter.add(q, x_rel, reference_volume(j) * w);
+  }
+  hourglass_end[i] = static_cast<int>(hourglass_pairs.size());
+  fitter.solve(hourglass_map[i]);
+}
+
+// f_i += sum_j [k_i w_ij e_ij - k_j w_ji e_ji]; Phi_i = k_i/2 sum_j w_ij |e_ij|^2
+void PairCSPMSolid::add_hourglass_forces(int i, const char *bonded, double *force)
+{
+  double **x = atom->x;
+  const int dim = domain->dimension;
+  const double inv_h = 1.0 / kernel.smoothing_length();
+  const int terms = hourglass_terms(dim, hourglass_fit);
+  const double *map_i = hourglass_map[i];
+  const bool active_i = map_i[kHourglassActive] != 0.0;
+  const double k_i = hourglass_stiffness[i];
+  const double v0_i = reference_volume(i);
+  double energy = 0.0;
+  double sum[3] = {0.0, 0.0, 0.0};
+  const HourglassPair *last = hourglass_pairs.data() + hourglass_end[i];
+  for (const HourglassPair *pair = hourglass_pairs.data() + hourglass_begin[i]; pair != last; ++pair) {
+    if (bonded && !bonded[pair->slot]) continue;    // broken in this step's pass 2
+    const int j = pair->j;
+    const double *map_j = hourglass_map[j];
+    const double x_ij[3] = {x[j][0] - x[i][0], x[j][1] - x[i][1], x[j][2] - x[i][2]};
+    const double x_ji[3] = {-x_ij[0], -x_ij[1], -x_ij[2]};
+    const double *X_ij = pair->reference;
+    const double X_ji[3] = {-X_ij[0], -X_ij[1], -X_ij[2]};
+    // the pair term is written so that the owner of j evaluates exactly its negative
+    double term_i[3] = {0.0, 0.0, 0.0}, term_j[3] = {0.0, 0.0, 0.0};
+    if (active_i) {
+      double q[kMaxHourglassTerms], e[3];
+      hourglass_basis(X_ij, inv_h, dim, hourglass_fit, q);
+      hourglass_residual(map_i, terms, q, x_ij, e);
+      const double kw = k_i * (reference_volume(j) * pair->kernel_value);
+      for (int k = 0; k < 3; k++) term_i[k] = kw * e[k];
+      energy += 0.5 * kw * (e[0] * e[0] + e[1] * e[1] + e[2] * e[2]);
+    }
+    if (map_j[kHourglassActive] != 0.0) {
+      double q[kMaxHourglassTerms], e[3];
+      hourglass_basis(X_ji, inv_h, dim, hourglass_fit, q);
+      hourglass_residual(map_j, terms, q, x_ji, e);
+      const double kw = hourglass_stiffness[j] * (v0_i * pair->kernel_value);
+      for (int k = 0; k < 3; k++) term_j[k] = kw * e[k];
+    }
+    for (int k = 0; k < 3; k++) sum[k] += term_i[k] - term_j[k];
+  }
+  for (int k = 0; k < 3; k++) force[k] += sum[k];
+  hourglass_energy_of[i] = energy;
 }
 
 /* ---------------------------------------------------------------------------------------------
@@ -1040,6 +1191,9 @@ int PairCSPMSolid::pack_forward_comm(int n, int *list_send, double *buf, int /*p
     for (int k = 0; k < n; k++) buf[m++] = atom->rho[list_send[k]];
   } else if (comm_mode == CommMode::FRAGMENT) {
     for (int k = 0; k < n; k++) buf[m++] = fragment_label[list_send[k]];
+  } else if (comm_mode == CommMode::DISPLACEMENT) {
+    for (int k = 0; k < n; k++)
+      for (int c = 0; c < 3; c++) buf[m++] = displacement[list_send[k]][c];
   } else {
     double **stress = fix->deviatoric_stress();
     const double *damage = fix->damage();
@@ -1051,6 +1205,8 @@ int PairCSPMSolid::pack_forward_comm(int n, int *list_send, double *buf, int /*p
       buf[m++] = damage[j];
       if (correction == Correction::CSPM2)
         for (int c = 0; c < kForwardQuadratic; c++) buf[m++] = quadratic_rows[j][c];
+      if (hourglass_coeff > 0.0)
+        for (int c = 0; c < kHourglassMapValues; c++) buf[m++] = hourglass_map[j][c];
     }
   }
   return m;
@@ -1066,6 +1222,9 @@ void PairCSPMSolid::unpack_forward_comm(int n, int first, double *buf)
     for (int i = first; i < last; i++) atom->rho[i] = buf[m++];
   } else if (comm_mode == CommMode::FRAGMENT) {
     for (int i = first; i < last; i++) fragment_label[i] = buf[m++];
+  } else if (comm_mode == CommMode::DISPLACEMENT) {
+    for (int i = first; i < last; i++)
+      for (int c = 0; c < 3; c++) displacement[i][c] = buf[m++];
   } else {
     double **stress = fix->deviatoric_stress();
     double *damage = fix->damage();
@@ -1076,6 +1235,8 @@ void PairCSPMSolid::unpack_forward_comm(int n, int first, double *buf)
       damage[i] = buf[m++];
       if (correction == Correction::CSPM2)
         for (int c = 0; c < kForwardQuadratic; c++) quadratic_rows[i][c] = buf[m++];
+      if (hourglass_coeff > 0.0)
+        for (int c = 0; c < kHourglassMapValues; c++) hourglass_map[i][c] = buf[m++];
     }
   }
 }
@@ -1091,12 +1252,12 @@ void PairCSPMSolid::write_restart_settings(FILE *fp)
                                   static_cast<int>(stress_state), plane_keyword_given, static_cast<int>(correction),
                                   reinit_every, static_cast<int>(reinit_method), damage_on,
                                   drucker_prager.rankine_cutoff, static_cast<int>(damage_growth),
-                                  static_cast<int>(bond_break)};
+                                  static_cast<int>(bond_break), static_cast<int>(hourglass_fit)};
   const double reals[kRestartReals] = {h, particle_spacing, visc_alpha, visc_beta, artstress_eps,
                                        artstress_exponent, xsph_eps, eig_floor, cfl_number,
                                        drucker_prager.tensile_strength,
                                        drucker_prager.compressive_strength, contact_scale,
-                                       stretch_given};
+                                       stretch_given, hourglass_coeff};
   fwrite(ints, sizeof(int), kRestartInts, fp);
   fwrite(reals, sizeof(double), kRestartReals, fp);
 }
@@ -1133,6 +1294,8 @@ void PairCSPMSolid::read_restart_settings(FILE *fp)
   bond_break = static_cast<BondBreak>(ints[10]);
   contact_scale = reals[11];
   stretch_given = reals[12];
+  hourglass_fit = static_cast<HourglassFit>(ints[11]);
+  hourglass_coeff = reals[13];
   if (damage_on) drucker_prager = DruckerPrager::fit(reals[9], reals[10], ints[8] != 0);
 }
 
@@ -1171,7 +1334,7 @@ void PairCSPMSolid::read_restart(FILE *fp)
 
 double PairCSPMSolid::memory_usage()
 {
-  return static_cast<double>(nmax_alloc) * (4 * 6 + 9 + 5) * sizeof(double);
+  return static_cast<double>(nmax_alloc) * (4 * 6 + 9 + 5 + 3 + kHourglassMapValues + 2) * sizeof(double);
 }
 
 }    // namespace icecspm

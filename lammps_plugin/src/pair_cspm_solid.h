@@ -31,6 +31,7 @@
 #define ICECSPM_PAIR_CSPM_SOLID_H
 
 #include "cspm_quadratic.h"
+#include "hourglass_control.h"
 #include "kernel_quintic.h"
 #include "material_damage.h"
 #include "material_elastic.h"
@@ -75,12 +76,17 @@ class PairCSPMSolid : public LAMMPS_NS::Pair {
   bool damage_enabled() const { return damage_on; }
   const DruckerPrager &strength() const { return drucker_prager; }
   StressState stress_state_2d() const { return stress_state; }
+  // hourglass penalty energy Phi_i of owned atom i from the last force evaluation (0 if off)
+  double hourglass_energy(int i) const
+  {
+    return (hourglass_coeff > 0.0 && i < nmax_alloc && hourglass_energy_of) ? hourglass_energy_of[i] : 0.0;
+  }
   // fragment ID (smallest atom ID of the connected set) through intact bonds, or through all
   // solid neighbours within the support when damage is off; owned atoms, parallel
   void fragment_labels(double *labels_out);
 
  private:
-  enum class CommMode { VOLUME_DENSITY, DENSITY, STATE, FRAGMENT };
+  enum class CommMode { VOLUME_DENSITY, DENSITY, STATE, FRAGMENT, DISPLACEMENT };
   enum class DamageGrowth { INSTANT, RATE };
   enum class BondBreak { ANY, OPENING };
 
@@ -105,6 +111,8 @@ class PairCSPMSolid : public LAMMPS_NS::Pair {
   DamageGrowth damage_growth = DamageGrowth::INSTANT;
   BondBreak bond_break = BondBreak::ANY;
   double contact_scale = 1.0;
+  double hourglass_coeff = 0.0;    // C of the hourglass penalty (0: off), hourglass_control.h
+  HourglassFit hourglass_fit = HourglassFit::LINEAR;
 
   // bond state of each neighbour-list slot (1 intact), rebuilt from the fix's partner lists
   // whenever the neighbour list is rebuilt
@@ -134,6 +142,10 @@ class PairCSPMSolid : public LAMMPS_NS::Pair {
   double *mass_of = nullptr;                // m_i
   double *volume_of = nullptr;              // V_i = m_i / rho_i with the pass-1 density
   double *inverse_density = nullptr;        // 1 / rho_i (current density, pass 2)
+  double **displacement = nullptr;          // u_i = x_i (unwrapped) - X_i, hourglass control
+  double **hourglass_map = nullptr;         // G_i and the active flag (kHourglassMapValues)
+  double *hourglass_stiffness = nullptr;    // k_i = C E_i (1 - D_i) V0_i / h^2
+  double *hourglass_energy_of = nullptr;    // Phi_i (local)
 
   // solid neighbours inside the support of each owned atom, with the kernel evaluated once per
   // step in pass 1 and reused by pass 2 (positions do not change between the passes)
@@ -145,6 +157,17 @@ class PairCSPMSolid : public LAMMPS_NS::Pair {
   };
   std::vector<NeighbourKernel> neighbour_kernels;
   std::vector<int> kernels_begin, kernels_end;    // per owned atom
+
+  // reference neighbours of each owned atom for the hourglass control: |X_ij| < support, solid,
+  // bonded; reference vector X_ij = X_j - X_i and weight w_ij = V0_j W(|X_ij|)
+  struct HourglassPair {
+    int j;
+    int slot;              // index in the neighbour list of i (bond flags)
+    double kernel_value;   // W(|X_ij|); w_ij = V0_j W, w_ji = V0_i W
+    double reference[3];   // X_ij
+  };
+  std::vector<HourglassPair> hourglass_pairs;
+  std::vector<int> hourglass_begin, hourglass_end;    // per owned atom
 
   FixCSPMSolid *fix = nullptr;
   CommMode comm_mode = CommMode::STATE;
@@ -160,6 +183,10 @@ class PairCSPMSolid : public LAMMPS_NS::Pair {
   void pass_gradients(const double *density, bool advance);
   void prepare_stress();
   void pass_forces(bool advance);
+  void update_displacements();
+  void fit_hourglass_map(int i);
+  void add_hourglass_forces(int i, const char *bonded, double *force);
+  double reference_volume(int i) const;
   double atom_mass(int i) const;
   // f^n of the artificial stress, f = W(r)/W(dx): repeated products for integer n (Gray's 4)
   double artstress_factor(double f) const

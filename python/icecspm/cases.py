@@ -193,6 +193,8 @@ class SolidCase(CaseBase):
                             "docs/pair_cspm_solid.rst)", choices=("cspm", "cspm2", "none"))
     form: str = param("symmetric", SRC_STYLE + "; physics.md §2.4(b)",
                       choices=("symmetric", "difference"))
+    hourglass: float = param(0.0, SRC_STYLE + ": hourglass control off", lo=0.0, hi=1.0)
+    hourglass_fit: str = param("linear", SRC_STYLE, choices=("linear", "quadratic"))
     plane: str = param("strain", SRC_STYLE + "; physics.md §3.3", choices=("strain", "stress"))
     cfl: float = param(0.25, "style default of fix cspm/solid cfl", lo=0.0, hi=1.0, lo_open=True)
     dt_factor: float = param(0.8, "numerical choice: dt = dt_factor x stable estimate (lead's brief)",
@@ -242,6 +244,8 @@ class SolidCase(CaseBase):
             f" artstress {fmt(self.eps_r)} {fmt(self.n_as)} {self.as_frame}"
             f" xsph {fmt(self.xsph)} correction {self.correction}"
         )
+        if self.hourglass > 0.0:
+            s += f" hourglass {fmt(self.hourglass)} {self.hourglass_fit}"
         if self.dim == 2:
             s += f" plane {self.plane}"
         return s

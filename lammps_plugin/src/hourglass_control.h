@@ -1,0 +1,170 @@
+// SPDX-License-Identifier: GPL-2.0-only
+// icecspm: variational hourglass control against the reference configuration.
+//
+// The corrected velocity gradient L_i of collocation SPH cannot see an odd-even (zero-energy,
+// "hourglass") displacement mode: for u_j = (-1)^j u the neighbour differences are symmetric
+// about i and sum to zero against the antisymmetric kernel gradient. The mode costs no
+// strain energy and grows freely (bent beams and plates too soft, bonds overstretched).
+//
+// Its signature is the part of the relative positions that no smooth deformation of the
+// neighbourhood explains. Atom i fits its reference neighbourhood X_ij = X_j - X_i to the
+// current one x_ij = x_j - x_i by weighted least squares,
+//   G_i = argmin_G sum_j w_ij |x_ij - G q(X_ij)|^2 = N_i M_i^{-1},
+//   M_i = sum_j w_ij q(X_ij) q(X_ij)^T,  N_i = sum_j w_ij x_ij q(X_ij)^T,  w_ij = V0_j W(|X_ij|),
+// with q(X) = X/h (fit "linear": G = the deformation gradient F_i) or q = (X/h, products of the
+// components of X/h) (fit "quadratic": also the curvature of the neighbourhood). The residual
+//   e_ij = x_ij - G_i q(X_ij)
+// vanishes for every affine (linear fit) or quadratic (quadratic fit) displacement field and
+// is what the penalty energy
+//   Phi = sum_i (k_i / 2) sum_j w_ij |e_ij|^2,   k_i = C E_i (1 - D_i) V0_i / h^2
+// charges for. Because G_i minimises the residual sum of atom i, dPhi_i/dG_i = 0 and the forces
+// follow from the explicit dependence on the positions only:
+//   f_i = -dPhi/dx_i = sum_j [ k_i w_ij e_ij - k_j w_ji e_ji ],   e_ji = x_ji - G_j q(X_ji).
+// The pair term is antisymmetric (linear momentum exact); Phi is invariant under translation
+// and rotation of the current configuration (G absorbs the rotation), so the forces conserve
+// angular momentum and do no work in a rigid motion; Phi is a potential, so the total energy
+// (strain + kinetic + Phi) is conserved by the time integration to its usual order.
+// Header-only, no LAMMPS dependency.
+
+#ifndef ICECSPM_HOURGLASS_CONTROL_H
+#define ICECSPM_HOURGLASS_CONTROL_H
+
+#include "cspm_quadratic.h"
+
+#include <cmath>
+
+namespace icecspm {
+
+enum class HourglassFit { LINEAR = 1, QUADRATIC = 2 };
+
+constexpr int kMaxHourglassTerms = kMaxQuadraticTerms;
+// per-atom fit as stored and communicated: G (3 x kMaxHourglassTerms, row-major), then a flag
+// (1: the fit exists and atom i charges its residuals, 0: singular neighbourhood, Phi_i = 0)
+constexpr int kHourglassMapValues = 3 * kMaxHourglassTerms + 1;
+constexpr int kHourglassActive = 3 * kMaxHourglassTerms;
+
+inline int hourglass_terms(int dimension, HourglassFit fit)
+{
+  return fit == HourglassFit::LINEAR ? dimension : quadratic_terms(dimension);
+}
+
+// q(X) with p = X / h: the d linear terms, then (quadratic fit) the products of cspm_quadratic.h
+inline void hourglass_basis(const double X[3], double inv_h, int dimension, HourglassFit fit,
+                            double q[kMaxHourglassTerms])
+{
+  const double p[3] = {X[0] * inv_h, X[1] * inv_h, X[2] * inv_h};
+  if (fit == HourglassFit::QUADRATIC) {
+    quadratic_basis(p, dimension, q);
+    return;
+  }
+  for (int a = 0; a < dimension; a++) q[a] = p[a];
+}
+
+// Solve M Y = B^T for Y (n x 3) with M symmetric n x n (leading dimension kMaxHourglassTerms)
+// and B 3 x n, i.e. G = B M^{-1} (3 x n) written to G. Gauss elimination with partial
+// pivoting; false if a pivot falls below tol times the largest diagonal entry of M.
+inline bool hourglass_solve(const double M[kMaxHourglassTerms][kMaxHourglassTerms],
+                            const double B[3][kMaxHourglassTerms], int n, double tol,
+                            double G[3][kMaxHourglassTerms])
+{
+  double a[kMaxHourglassTerms][kMaxHourglassTerms + 3];
+  double largest_diagonal = 0.0;
+  for (int r = 0; r < n; r++) {
+    for (int c = 0; c < n; c++) a[r][c] = M[r][c];
+    for (int k = 0; k < 3; k++) a[r][n + k] = B[k][r];
+    largest_diagonal = std::fmax(largest_diagonal, std::fabs(M[r][r]));
+  }
+  if (!(largest_diagonal > 0.0)) return false;
+  for (int c = 0; c < n; c++) {
+    int pivot = c;
+    for (int r = c + 1; r < n; r++)
+      if (std::fabs(a[r][c]) > std::fabs(a[pivot][c])) pivot = r;
+    if (!(std::fabs(a[pivot][c]) > tol * largest_diagonal)) return false;
+    if (pivot != c)
+      for (int k = 0; k < n + 3; k++) {
+        const double t = a[c][k];
+        a[c][k] = a[pivot][k];
+        a[pivot][k] = t;
+      }
+    for (int r = c + 1; r < n; r++) {
+      const double factor = a[r][c] / a[c][c];
+      if (factor == 0.0) continue;
+      for (int k = c; k < n + 3; k++) a[r][k] -= factor * a[c][k];
+    }
+  }
+  for (int k = 0; k < 3; k++)
+    for (int r = n - 1; r >= 0; r--) {
+      double sum = a[r][n + k];
+      for (int c = r + 1; c < n; c++) sum -= a[r][c] * G[k][c];
+      G[k][r] = sum / a[r][r];
+    }
+  return true;
+}
+
+// Accumulates M_i and N_i of one atom and solves for its map G_i.
+class HourglassFitter {
+ public:
+  HourglassFitter(int dimension, HourglassFit fit)
+      : dim_(dimension), n_(hourglass_terms(dimension, fit))
+  {
+    for (int a = 0; a < kMaxHourglassTerms; a++) {
+      for (int b = 0; b < kMaxHourglassTerms; b++) M_[a][b] = 0.0;
+      for (int k = 0; k < 3; k++) N_[k][a] = 0.0;
+    }
+  }
+
+  int terms() const { return n_; }
+
+  // one neighbour: basis q(X_ij), current relative position x_ij, weight w_ij
+  void add(const double q[kMaxHourglassTerms], const double x_rel[3], double weight)
+  {
+    for (int a = 0; a < n_; a++) {
+      const double wq = weight * q[a];
+      for (int b = a; b < n_; b++) M_[a][b] += wq * q[b];
+      for (int k = 0; k < 3; k++) N_[k][a] += wq * x_rel[k];
+    }
+  }
+
+  // map[kHourglassMapValues]: G (3 x kMaxHourglassTerms, unused columns 0) and the active
+  // flag. The quadratic fit falls back to the linear one (its leading d x d block) where its
+  // moment matrix is singular; the flag is 0 if that is singular too. Returns the flag.
+  int solve(double *map) const
+  {
+    for (int k = 0; k < kHourglassMapValues; k++) map[k] = 0.0;
+    double M[kMaxHourglassTerms][kMaxHourglassTerms];
+    for (int a = 0; a < n_; a++)
+      for (int b = 0; b < n_; b++) M[a][b] = a <= b ? M_[a][b] : M_[b][a];
+    double G[3][kMaxHourglassTerms];
+    constexpr double tol = 1.0e-8;
+    int used = 0;
+    if (hourglass_solve(M, N_, n_, tol, G)) used = n_;
+    else if (n_ > dim_ && hourglass_solve(M, N_, dim_, tol, G)) used = dim_;
+    if (used == 0) return 0;
+    for (int k = 0; k < 3; k++)
+      for (int a = 0; a < used; a++) map[k * kMaxHourglassTerms + a] = G[k][a];
+    map[kHourglassActive] = 1.0;
+    return 1;
+  }
+
+ private:
+  int dim_;
+  int n_;
+  double M_[kMaxHourglassTerms][kMaxHourglassTerms];
+  double N_[3][kMaxHourglassTerms];
+};
+
+// e = x_rel - G q
+inline void hourglass_residual(const double *map, int n, const double q[kMaxHourglassTerms],
+                               const double x_rel[3], double e[3])
+{
+  for (int k = 0; k < 3; k++) {
+    const double *row = map + k * kMaxHourglassTerms;
+    double predicted = 0.0;
+    for (int a = 0; a < n; a++) predicted += row[a] * q[a];
+    e[k] = x_rel[k] - predicted;
+  }
+}
+
+}    // namespace icecspm
+
+#endif
