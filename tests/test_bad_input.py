@@ -84,6 +84,10 @@ def test_good_deck_runs():
         (PAIR + " damage 2.4e6 4e6 stretch 0", r"critical bond stretch must be in \(0, 1\]"),
         (PAIR + " damage 2.4e6 4e6 contact 0", r"contact stiffness scale must be in \(0, 100\]"),
         (PAIR + " growth rate", r"keywords rankine, growth, break and stretch need the damage keyword"),
+        (PAIR + " hourglass -0.5 quadratic", r"hourglass coefficient C must be in \[0, 1\] \(0: off\), got -0.5"),
+        (PAIR + " hourglass 2 linear", r"hourglass coefficient C must be in \[0, 1\] \(0: off\), got 2"),
+        (PAIR + " hourglass 0.5 cubic", r"hourglass fit must be linear or quadratic, got cubic"),
+        (PAIR + " hourglass 0.5", r"missing argument"),
     ],
 )
 def test_pair_style_arguments(pair, pattern):

@@ -125,8 +125,10 @@ void PairCSPMSolid::settings(int narg, char **arg)
   bond_break = BondBreak::ANY;
   contact_scale = 1.0;
   stretch_given = 0.0;
-  hourglass_coeff = 0.0;
-  hourglass_fit = HourglassFit::LINEAR;
+  // on: removes the odd-even mode (measured: largest bond stretch in uniaxial tension 1.99 ->
+  // 1.03 x nominal); the quadratic fit leaves bending alone, the linear one would stiffen it
+  hourglass_coeff = 1.0;
+  hourglass_fit = HourglassFit::QUADRATIC;
   bool rankine = false;
   double sigma_t = 0.0, sigma_c = 0.0;
 

@@ -19,7 +19,10 @@
 //          the elastic power balances exactly; physics.md §2.4(b), SPHinXsys variant); with
 //          cspm2 the same adjoint: (1/m_i) sum_j (V_i sigma_i g_ij - V_j sigma_j g_ji),
 //          or Chen's difference form; Monaghan viscosity Pi_ij (Eq. 14, with the sign fixed to
-//          -Pi for tension-positive stress) and Gray-Monaghan artificial stress R_ij (Eq. 13).
+//          -Pi for tension-positive stress) and Gray-Monaghan artificial stress R_ij (Eq. 13);
+//          plus the hourglass penalty f_i = sum_j [k_i w_ij e_ij - k_j w_ji e_ji] on the residual
+//          e_ij of a least-squares fit of the reference neighbourhood (hourglass_control.h; the
+//          displacements u = x - X come from the reference positions X kept by the fix).
 // During setup (run start, restart) nothing is advanced: forces are recomputed from the stored
 // state with the same volumes and velocities as in the step that produced it, so a restarted
 // run continues exactly.
@@ -111,8 +114,8 @@ class PairCSPMSolid : public LAMMPS_NS::Pair {
   DamageGrowth damage_growth = DamageGrowth::INSTANT;
   BondBreak bond_break = BondBreak::ANY;
   double contact_scale = 1.0;
-  double hourglass_coeff = 0.0;    // C of the hourglass penalty (0: off), hourglass_control.h
-  HourglassFit hourglass_fit = HourglassFit::LINEAR;
+  double hourglass_coeff = 1.0;    // C of the hourglass penalty (0: off), hourglass_control.h
+  HourglassFit hourglass_fit = HourglassFit::QUADRATIC;
 
   // bond state of each neighbour-list slot (1 intact), rebuilt from the fix's partner lists
   // whenever the neighbour list is rebuilt

@@ -193,8 +193,12 @@ class SolidCase(CaseBase):
                             "docs/pair_cspm_solid.rst)", choices=("cspm", "cspm2", "none"))
     form: str = param("symmetric", SRC_STYLE + "; physics.md §2.4(b)",
                       choices=("symmetric", "difference"))
-    hourglass: float = param(0.0, SRC_STYLE + ": hourglass control off", lo=0.0, hi=1.0)
-    hourglass_fit: str = param("linear", SRC_STYLE, choices=("linear", "quadratic"))
+    hourglass: float = param(1.0, SRC_STYLE + ": hourglass control C = 1 (measured: removes "
+                             "the odd-even mode, largest bond stretch in uniaxial tension 1.99 "
+                             "-> 1.03 x nominal; docs/pair_cspm_solid.rst)", lo=0.0, hi=1.0)
+    hourglass_fit: str = param("quadratic", SRC_STYLE + ": the quadratic fit leaves bending "
+                               "alone (the linear fit also penalises curvature)",
+                               choices=("linear", "quadratic"))
     plane: str = param("strain", SRC_STYLE + "; physics.md §3.3", choices=("strain", "stress"))
     cfl: float = param(0.25, "style default of fix cspm/solid cfl", lo=0.0, hi=1.0, lo_open=True)
     dt_factor: float = param(0.8, "numerical choice: dt = dt_factor x stable estimate (lead's brief)",
@@ -244,8 +248,7 @@ class SolidCase(CaseBase):
             f" artstress {fmt(self.eps_r)} {fmt(self.n_as)} {self.as_frame}"
             f" xsph {fmt(self.xsph)} correction {self.correction}"
         )
-        if self.hourglass > 0.0:
-            s += f" hourglass {fmt(self.hourglass)} {self.hourglass_fit}"
+        s += f" hourglass {fmt(self.hourglass)} {self.hourglass_fit}"
         if self.dim == 2:
             s += f" plane {self.plane}"
         return s
