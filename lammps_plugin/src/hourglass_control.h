@@ -20,6 +20,10 @@
 // charges for. Because G_i minimises the residual sum of atom i, dPhi_i/dG_i = 0 and the forces
 // follow from the explicit dependence on the positions only:
 //   f_i = -dPhi/dx_i = sum_j [ k_i w_ij e_ij - k_j w_ji e_ji ],   e_ji = x_ji - G_j q(X_ji).
+// Numerically the fit is done on the relative displacements u_ij = x_ij - X_ij instead
+// (u_ij = H q(X_ij) + e_ij, G = H + [h I | 0]: the same minimiser and residual, since the linear
+// terms of q reproduce X_ij exactly): the residual is then round-off relative to |u|, not to
+// |x|, and exactly zero in the reference configuration.
 // The pair term is antisymmetric (linear momentum exact); Phi is invariant under translation
 // and rotation of the current configuration (G absorbs the rotation), so the forces conserve
 // angular momentum and do no work in a rigid motion; Phi is a potential, so the total energy
@@ -115,17 +119,17 @@ class HourglassFitter {
 
   int terms() const { return n_; }
 
-  // one neighbour: basis q(X_ij), current relative position x_ij, weight w_ij
-  void add(const double q[kMaxHourglassTerms], const double x_rel[3], double weight)
+  // one neighbour: basis q(X_ij), relative displacement u_ij, weight w_ij
+  void add(const double q[kMaxHourglassTerms], const double u_rel[3], double weight)
   {
     for (int a = 0; a < n_; a++) {
       const double wq = weight * q[a];
       for (int b = a; b < n_; b++) M_[a][b] += wq * q[b];
-      for (int k = 0; k < 3; k++) N_[k][a] += wq * x_rel[k];
+      for (int k = 0; k < 3; k++) N_[k][a] += wq * u_rel[k];
     }
   }
 
-  // map[kHourglassMapValues]: G (3 x kMaxHourglassTerms, unused columns 0) and the active
+  // map[kHourglassMapValues]: H (3 x kMaxHourglassTerms, unused columns 0) and the active
   // flag. The quadratic fit falls back to the linear one (its leading d x d block) where its
   // moment matrix is singular; the flag is 0 if that is singular too. Returns the flag.
   int solve(double *map) const
@@ -153,15 +157,15 @@ class HourglassFitter {
   double N_[3][kMaxHourglassTerms];
 };
 
-// e = x_rel - G q
+// e = u_rel - H q  (= x_ij - G q(X_ij))
 inline void hourglass_residual(const double *map, int n, const double q[kMaxHourglassTerms],
-                               const double x_rel[3], double e[3])
+                               const double u_rel[3], double e[3])
 {
   for (int k = 0; k < 3; k++) {
     const double *row = map + k * kMaxHourglassTerms;
     double predicted = 0.0;
     for (int a = 0; a < n; a++) predicted += row[a] * q[a];
-    e[k] = x_rel[k] - predicted;
+    e[k] = u_rel[k] - predicted;
   }
 }
 

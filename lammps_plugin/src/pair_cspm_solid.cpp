@@ -949,7 +949,8 @@ void PairCSPMSolid::update_displacements()
   comm->forward_comm(this, 3);
 }
 
-// reference neighbours of owned atom i (cached for pass 2) and its least-squares map G_i
+// reference neighbours of owned atom i (cached for pass 2) and its least-squares map H_i of the
+// relative displacements
 void PairCSPMSolid::fit_hourglass_map(int i)
 {
   double **x = atom->x;
@@ -966,17 +967,17 @@ void PairCSPMSolid::fit_hourglass_map(int i)
     const int j = jlist[jj] & NEIGHMASK;
     if (!solid_type[type[j]]) continue;
     if (bonded && !bonded[jj]) continue;
-    const double x_rel[3] = {x[j][0] - x[i][0], x[j][1] - x[i][1], x[j][2] - x[i][2]};
     const double *u_j = displacement[j];
-    const double X[3] = {x_rel[0] - (u_j[0] - u_i[0]), x_rel[1] - (u_j[1] - u_i[1]),
-                         x_rel[2] - (u_j[2] - u_i[2])};
+    const double u_rel[3] = {u_j[0] - u_i[0], u_j[1] - u_i[1], u_j[2] - u_i[2]};
+    const double X[3] = {(x[j][0] - x[i][0]) - u_rel[0], (x[j][1] - x[i][1]) - u_rel[1],
+                         (x[j][2] - x[i][2]) - u_rel[2]};
     const double r0_sq = X[0] * X[0] + X[1] * X[1] + X[2] * X[2];
     if (r0_sq >= support_sq || r0_sq == 0.0) continue;
     const double w = kernel.value(std::sqrt(r0_sq));
     hourglass_pairs.push_back({j, jj, w, {X[0], X[1], X[2]}});
     double q[kMaxHourglassTerms];
     hourglass_basis(X, inv_h, dim, hourglass_fit, q);
-    fitter.add(q, x_rel, reference_volume(j) * w);
+    fitter.add(q, u_rel, reference_volume(j) * w);
   }
   hourglass_end[i] = static_cast<int>(hourglass_pairs.size());
   fitter.solve(hourglass_map[i]);
@@ -985,10 +986,10 @@ void PairCSPMSolid::fit_hourglass_map(int i)
 // f_i += sum_j [k_i w_ij e_ij - k_j w_ji e_ji]; Phi_i = k_i/2 sum_j w_ij |e_ij|^2
 void PairCSPMSolid::add_hourglass_forces(int i, const char *bonded, double *force)
 {
-  double **x = atom->x;
   const int dim = domain->dimension;
   const double inv_h = 1.0 / kernel.smoothing_length();
   const int terms = hourglass_terms(dim, hourglass_fit);
+  const double *u_i = displacement[i];
   const double *map_i = hourglass_map[i];
   const bool active_i = map_i[kHourglassActive] != 0.0;
   const double k_i = hourglass_stiffness[i];
@@ -1000,8 +1001,9 @@ void PairCSPMSolid::add_hourglass_forces(int i, const char *bonded, double *forc
     if (bonded && !bonded[pair->slot]) continue;    // broken in this step's pass 2
     const int j = pair->j;
     const double *map_j = hourglass_map[j];
-    const double x_ij[3] = {x[j][0] - x[i][0], x[j][1] - x[i][1], x[j][2] - x[i][2]};
-    const double x_ji[3] = {-x_ij[0], -x_ij[1], -x_ij[2]};
+    const double *u_j = displacement[j];
+    const double u_ij[3] = {u_j[0] - u_i[0], u_j[1] - u_i[1], u_j[2] - u_i[2]};
+    const double u_ji[3] = {-u_ij[0], -u_ij[1], -u_ij[2]};
     const double *X_ij = pair->reference;
     const double X_ji[3] = {-X_ij[0], -X_ij[1], -X_ij[2]};
     // the pair term is written so that the owner of j evaluates exactly its negative
@@ -1009,7 +1011,7 @@ void PairCSPMSolid::add_hourglass_forces(int i, const char *bonded, double *forc
     if (active_i) {
       double q[kMaxHourglassTerms], e[3];
       hourglass_basis(X_ij, inv_h, dim, hourglass_fit, q);
-      hourglass_residual(map_i, terms, q, x_ij, e);
+      hourglass_residual(map_i, terms, q, u_ij, e);
       const double kw = k_i * (reference_volume(j) * pair->kernel_value);
       for (int k = 0; k < 3; k++) term_i[k] = kw * e[k];
       energy += 0.5 * kw * (e[0] * e[0] + e[1] * e[1] + e[2] * e[2]);
@@ -1017,7 +1019,7 @@ void PairCSPMSolid::add_hourglass_forces(int i, const char *bonded, double *forc
     if (map_j[kHourglassActive] != 0.0) {
       double q[kMaxHourglassTerms], e[3];
       hourglass_basis(X_ji, inv_h, dim, hourglass_fit, q);
-      hourglass_residual(map_j, terms, q, x_ji, e);
+      hourglass_residual(map_j, terms, q, u_ji, e);
       const double kw = hourglass_stiffness[j] * (v0_i * pair->kernel_value);
       for (int k = 0; k < 3; k++) term_j[k] = kw * e[k];
     }

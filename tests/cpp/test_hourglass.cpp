@@ -85,9 +85,10 @@ struct Penalty {
   bool pair(const std::vector<Vec> &x, int i, int j, double X[3], double xr[3]) const
   {
     if (i == j) return false;
+    // xr: the relative displacement u_ij = x_ij - X_ij that the fitter works on
     for (int k = 0; k < 3; k++) {
       X[k] = reference[j].v[k] - reference[i].v[k];
-      xr[k] = x[j].v[k] - x[i].v[k];
+      xr[k] = (x[j].v[k] - reference[j].v[k]) - (x[i].v[k] - reference[i].v[k]);
     }
     return length(X) < support();
   }
