@@ -54,7 +54,9 @@ def test_bar_wave(plugin, tmp_path):
 def test_oscillating_plate(plugin, tmp_path):
     # Known deficiency, measured (docs/pair_cspm_solid.rst, "Known limitations"): the period is
     # too long, 0.337 s at 5 particles through the thickness (quick) and 0.283 s at 10 (paper)
-    # against 0.2540 s with the default first-order correction (cspm2: 0.280 / 0.269 s).
+    # against 0.2540 s with the default first-order correction (cspm2: 0.280 / 0.269 s); the
+    # default hourglass control removes the odd-even ripple but leaves the period at 0.328 s
+    # (quick): the softness is the first-order surface error, not the mode.
     _check("oscillating-plate", tmp_path, known_failures={
         "period": "plate period above the 3% target: bending of the thin plate and its clamp "
                   "is too soft at 5-10 particles through the thickness (open problem)"})
@@ -79,7 +81,8 @@ def test_three_point_bending(plugin, tmp_path):
     # three runs of the 47x5x5 beam (two speeds, and LAMMPS peri/pmb): 2 ranks.
     # Known deficiency, measured: with the default first-order correction the beam is too soft
     # in bending, slope 2.085e6 N/m against 48EI/L0^3 = 3.028e6 (-31%; Timoshenko 2.902e6) at
-    # 5 particles through the thickness; correction cspm2 gives 2.906e6 (-4.0%, passes).
+    # 5 particles through the thickness; correction cspm2 gives 2.906e6 (-4.0%, passes). The
+    # default hourglass control leaves it at 2.119e6 (-30%): the softness is not the mode.
     _check("three-point-bending", tmp_path, nprocs=2, known_failures={
         "elastic slope P/deflection": "first-order CSPM bends too softly at 5 particles "
                                       "through the beam's depth (slope -31% of 48EI/L0^3)"})
