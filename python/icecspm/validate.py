@@ -206,9 +206,12 @@ def validate_rings(resolution: str = "quick", out="runs/validate", nprocs: int =
     out = Path(out) / "rings"
     rows = []
     details = {}
+    # the unstabilised run switches the hourglass control off as well: measured, the default
+    # hourglass control alone (eps_r = 0) keeps both rings intact (2 fragments, rebound
+    # v_cm ratio -0.80), which would hide the tensile instability this row demonstrates
     for label, eps in (("artstress", None), ("no-artstress", 0.0)):
         case = Rings.for_resolution(resolution) if eps is None else \
-            Rings.for_resolution(resolution, eps_r=eps)
+            Rings.for_resolution(resolution, eps_r=eps, hourglass=0.0)
         res = run_case(case, out / label, nprocs=nprocs, progress=progress)
         h = analysis.read_history(out / label / "history.dat")
         frames = read_frames(out / label / "dump.rings")
@@ -219,7 +222,8 @@ def validate_rings(resolution: str = "quick", out="runs/validate", nprocs: int =
         nfrag = nclust + n_lost
         sizes = np.bincount(labels)
         v1_ratio = float(h[-1, 2] / h[0, 2])
-        details[label] = {"eps_r": case.eps_r, "fragments": nfrag, "lost_atoms": n_lost,
+        details[label] = {"eps_r": case.eps_r, "hourglass": case.hourglass,
+                          "fragments": nfrag, "lost_atoms": n_lost,
                           "largest_fragments": sorted(sizes.tolist(), reverse=True)[:6],
                           "v1_final_over_initial": v1_ratio, "t_final": float(h[-1, 1]),
                           "steps": case.total_steps, "natoms": last.n,
@@ -232,7 +236,8 @@ def validate_rings(resolution: str = "quick", out="runs/validate", nprocs: int =
             rows.append(Row("rings", "with artificial stress: ring-1 v_cm(t_f)/v_cm(0) (<0: rebound)",
                             v1_ratio, -1.0, src + ": rebound", 0.0, resolution, kind="max"))
         else:
-            rows.append(Row("rings", "without artificial stress: fragments at t_f (>2: fracture)",
+            rows.append(Row("rings", "without artificial stress or hourglass control: fragments "
+                            "at t_f (>2: fracture)",
                             nfrag, 2, src + ": spurious fracture from the tensile instability",
                             3, resolution, kind="min"))
         fig, ax = new_figure(figsize=(6, 4))
