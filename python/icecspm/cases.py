@@ -193,6 +193,13 @@ class SolidCase(CaseBase):
                             "docs/pair_cspm_solid.rst)", choices=("cspm", "cspm2", "none"))
     form: str = param("symmetric", SRC_STYLE + "; physics.md §2.4(b)",
                       choices=("symmetric", "difference"))
+    hourglass: float = param(0.0, SRC_STYLE + ": hourglass control off (C = 1 removes the "
+                             "odd-even mode, largest bond stretch in uniaxial tension 1.99 -> "
+                             "1.03 x nominal, but costs 2.5-7x the CPU time; "
+                             "docs/pair_cspm_solid.rst)", lo=0.0, hi=1.0)
+    hourglass_fit: str = param("quadratic", SRC_STYLE + ": the quadratic fit leaves bending "
+                               "alone (the linear fit also penalises curvature)",
+                               choices=("linear", "quadratic"))
     plane: str = param("strain", SRC_STYLE + "; physics.md §3.3", choices=("strain", "stress"))
     cfl: float = param(0.25, "style default of fix cspm/solid cfl", lo=0.0, hi=1.0, lo_open=True)
     dt_factor: float = param(0.8, "numerical choice: dt = dt_factor x stable estimate (lead's brief)",
@@ -242,6 +249,7 @@ class SolidCase(CaseBase):
             f" artstress {fmt(self.eps_r)} {fmt(self.n_as)} {self.as_frame}"
             f" xsph {fmt(self.xsph)} correction {self.correction}"
         )
+        s += f" hourglass {fmt(self.hourglass)} {self.hourglass_fit}"
         if self.dim == 2:
             s += f" plane {self.plane}"
         return s
@@ -948,10 +956,14 @@ class Tension(DamageCase):
     """
 
     NAME: ClassVar[str] = "tension"
-    RESOLUTION_DEFAULTS: ClassVar[dict] = {"quick": {}, "paper": {"dx": 0.005}}
+    RESOLUTION_DEFAULTS: ClassVar[dict] = {"quick": {}, "paper": {"dx": 0.005, "hourglass": 1.0}}
     UNBREAKABLE_TYPES: ClassVar[tuple[int, ...]] = (2,)
 
     mode: str = param("uniaxial-tension", "case variant", choices=TENSION_MODES)
+    hourglass: float = param(0.0, "quick: off (passes without); paper resolution: C = 1 "
+                             "(measured: at dx = 0.005 the odd-even mode overstretched bonds "
+                             "and the bar failed at -8.7% of sigma_t without it)", lo=0.0,
+                             hi=1.0)
     E: float = param(4.0e9, SRC_LEAD_DMG + " (Table 1 ice)", lo=0.0, lo_open=True)
     plane: str = param("stress", SRC_LEAD_DMG + ": plane stress (uniaxial stress state)",
                        choices=("strain", "stress"))
