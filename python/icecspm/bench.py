@@ -671,9 +671,11 @@ def run_config(cfg: Config, run_dir, timeout: float | None = 1800.0) -> Measurem
 
 def run_plan(configs: list[Config], out, repeats: int = 3,
              progress: TextIO | None = sys.stderr,
-             runner: Callable[[Config, Path], Measurement] | None = None):
+             runner: Callable[[Config, Path], Measurement] | None = None,
+             loads: list | None = None):
     """Run every configuration ``repeats`` times, interleaved (repeat 1 of all, then repeat
-    2, ...).  Returns (measurements by config key, failures)."""
+    2, ...).  Returns (measurements by config key, failures).  ``loads``, if given, gets the
+    1-minute load average after every run."""
     if repeats < 1:
         raise IcecspmError(f"repeats must be >= 1, got {repeats}")
     runner = runner or run_config
@@ -703,6 +705,8 @@ def run_plan(configs: list[Config], out, repeats: int = 3,
                           flush=True)
                 continue
             done[cfg.key].append(meas)
+            if loads is not None and hasattr(os, "getloadavg"):
+                loads.append(os.getloadavg()[0])
             if progress is not None:
                 el = time.monotonic() - t_start
                 print(f"bench [{k}/{total}] {cfg.label()}, repeat {rep}: "
@@ -826,7 +830,8 @@ def level_ice_estimate(rows: list[dict], details: list[dict]) -> dict:
 
 
 def build_record(measured: dict, failures: list[dict], *, quick: bool, repeats: int,
-                 load_before=None, load_after=None, wall_seconds: float | None = None) -> dict:
+                 load_before=None, load_after=None, wall_seconds: float | None = None,
+                 load_samples: list | None = None) -> dict:
     """The JSON record: results (exactly :data:`RESULT_KEYS`), details (same keys first),
     ratios, scaling, size sweep, targets, the level-ice estimate, machine and settings."""
     pairs = [_summary(ms) for ms in measured.values()]
@@ -906,18 +911,26 @@ def build_record(measured: dict, failures: list[dict], *, quick: bool, repeats: 
                            two["wall_s"] / 60.0 if two else None, TARGETS["level_ice_minutes"],
                            "<=", "estimate from the measured level-ice throughput"))
     load_note = None
-    worst = max((x for x in (load_before, load_after) if x is not None), default=None,
-                key=lambda la: la[0])
-    if worst is not None and worst[0] > 0.5:
-        load_note = (f"1-min load average up to {worst[0]:.2f} during the measurement (> 0.5): "
-                     "absolute numbers are contaminated by concurrent load; ratios from the "
-                     "same invocation are the robust figures")
+    ones = [x[0] for x in (load_before, load_after) if x is not None] + list(load_samples or [])
+    samples = None
+    if load_samples:
+        samples = {"n": len(load_samples), "min": min(load_samples),
+                   "median": _median(load_samples), "max": max(load_samples)}
+    if ones and max(ones) > 0.5:
+        load_note = (f"1-min load average up to {max(ones):.2f} during the measurement (> 0.5"
+                     + (f"; median {samples['median']:.2f} over the runs" if samples else "")
+                     + "): absolute numbers are contaminated by concurrent load; ratios from "
+                     "the same invocation are the robust figures")
     try:
         from . import env
 
         b = env.build_info()
         build = {"lammps": b.LAMMPS_VERSION, "compiler": b.CXX_COMPILER,
                  "build_type": b.BUILD_TYPE, "portable": b.PORTABLE}
+        so = env.plugin_path()
+        build["plugin"] = str(so)
+        build["plugin_mtime"] = time.strftime("%Y-%m-%d %H:%M:%S %Z",
+                                              time.localtime(so.stat().st_mtime))
     except Exception:  # noqa: BLE001 - the record is still useful without it
         build = None
     return {
@@ -945,10 +958,24 @@ def build_record(measured: dict, failures: list[dict], *, quick: bool, repeats: 
                     "platform": platform.platform(),
                     "load_average_before": list(load_before) if load_before else None,
                     "load_average_after": list(load_after) if load_after else None,
+                    "load_average_1min_after_each_run": samples,
                     "load_note": load_note, "plugin_build": build,
+                    "git_commit": _git_commit(),
                     "bench_wall_seconds": wall_seconds,
                     "date": time.strftime("%Y-%m-%d %H:%M:%S %Z")},
     }
+
+
+def _git_commit() -> str | None:
+    """HEAD of the source tree this package runs from (an editable install), if any."""
+    import subprocess
+
+    try:
+        out = subprocess.run(["git", "rev-parse", "HEAD"], cwd=Path(__file__).parent,
+                             capture_output=True, text=True, timeout=10)
+    except (OSError, subprocess.SubprocessError):
+        return None
+    return out.stdout.strip() or None if out.returncode == 0 else None
 
 
 def _cpu_model() -> str | None:
@@ -975,9 +1002,16 @@ def markdown(rec: dict) -> str:
     out = [f"# icecspm bench ({rec['settings']['mode']}, {rec['settings']['repeats']} repeats)",
            ""]
     mach = rec["machine"]
-    out += [f"Machine: {mach.get('cpu')}, {mach.get('cores')} cores; {mach.get('date')}.",
-            f"Load average (1, 5, 15 min) before: {mach.get('load_average_before')}, after: "
-            f"{mach.get('load_average_after')}."]
+    def la(x):
+        return "-" if not x else ", ".join(f"{v:.2f}" for v in x)
+
+    out += [f"Machine: {mach.get('cpu')}, {mach.get('cores')} cores; {mach.get('date')}; "
+            f"source {(mach.get('git_commit') or '?')[:12]}.",
+            f"Load average (1, 5, 15 min) before: {la(mach.get('load_average_before'))}; "
+            f"after: {la(mach.get('load_average_after'))}"
+            + (f"; after each run (1 min): median {ls['median']:.2f}, range "
+               f"{ls['min']:.2f}-{ls['max']:.2f}." if (ls := mach.get(
+                   "load_average_1min_after_each_run")) else ".")]
     if mach.get("load_note"):
         out.append(f"**Note:** {mach['load_note']}.")
     out += ["", "Throughput: atom-steps per second per core, in millions (median of the "
@@ -1079,8 +1113,10 @@ def run_bench(quick: bool = True, repeats: int = 3, out="runs/bench",
               f"{est * repeats / 60:.0f} min; load average {load_before}", file=progress,
               flush=True)
     t0 = time.monotonic()
-    measured, failures = run_plan(configs, out, repeats, progress, runner)
+    loads: list = []
+    measured, failures = run_plan(configs, out, repeats, progress, runner, loads)
     wall = time.monotonic() - t0
     load_after = os.getloadavg() if hasattr(os, "getloadavg") else None
     return build_record(measured, failures, quick=quick, repeats=repeats,
-                        load_before=load_before, load_after=load_after, wall_seconds=wall)
+                        load_before=load_before, load_after=load_after, wall_seconds=wall,
+                        load_samples=loads)
