@@ -179,7 +179,6 @@ def test_record_keys_exact(tiny_runs, tmp_path):
     for row, det in zip(rec["results"], rec["details"]):
         assert all(det[k] == row[k] for k in ("style", "variant", "dim", "ranks", "natoms"))
     assert {x["style"] for x in rec["not_implemented"]} == {"cspm/water"}
-    assert rec["machine"]["load_note"] is None
     assert all(isinstance(t["pass"], bool) for t in rec["targets"])
     jpath, mpath = tmp_path / "b.json", tmp_path / "b.md"
     bench.write_record(rec, jpath, mpath)
@@ -248,6 +247,15 @@ def test_targets_ratios_scaling_and_estimate():
     assert "1" not in est["by_ranks"]
     assert "contaminated" in rec["machine"]["load_note"]
     assert "contaminated" in bench.markdown(rec)
+
+
+def test_load_note():
+    assert bench._load_note((0.3, 1.0, 2.0), {"n": 3, "min": 1.0, "median": 1.2, "max": 2.0},
+                            99.0) is None     # our own ranks raise the load: not judged
+    note = bench._load_note((0.8, 1.0, 2.0), None, 99.0)
+    assert "0.80 at the start" in note and "contaminated" in note
+    note = bench._load_note((0.1, 0.1, 0.1), {"n": 2, "min": 1, "median": 1.5, "max": 2}, 60.0)
+    assert "60% CPU use" in note and "median 1.50" in note
 
 
 def test_run_plan_interleaves_and_drops_a_failed_config(tmp_path):

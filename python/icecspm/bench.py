@@ -164,21 +164,21 @@ class Style:
 
 
 STYLES: tuple[Style, ...] = (
-    Style("cspm/solid", "elastic", (2, 3), True, {2: 5.0e5, 3: 1.1e5},
+    Style("cspm/solid", "elastic", (2, 3), True, {2: 7.0e5, 3: 1.5e5},
           "ours: Table 1 ice, h = 1.2 dx, the style's defaults (first-order CSPM, "
           "viscosity 1 1, XSPH 0.5, no artificial stress; plane strain in 2D)"),
-    Style("cspm/solid", "damage", (2, 3), True, {2: 4.2e5, 3: 9.0e4},
+    Style("cspm/solid", "damage", (2, 3), True, {2: 5.8e5, 3: 1.2e5},
           "ours with damage 2.4e6 4.0e6 (Drucker-Prager onset, bonds, contact; the "
           "style's damage defaults)"),
-    Style("sph/taitwater", "water", (2, 3), False, {2: 2.5e6, 3: 4.5e5},
+    Style("sph/taitwater", "water", (2, 3), False, {2: 3.3e6, 3: 6.0e5},
           "LAMMPS SPH package: water, rho0 = 1000, Tait EOS with c0 = sqrt(100 g d) "
           "(the paper's B = 100 g d rho_w / gamma, d = the block's height), viscosity 1, "
           "kernel support 3.6 dx, fix sph"),
-    Style("smd/tlsph", "elastic", (2, 3), False, {2: 1.4e5, 3: 5.3e4},
+    Style("smd/tlsph", "elastic", (2, 3), False, {2: 2.0e5, 3: 7.3e4},
           "LAMMPS MACHDYN: total-Lagrangian SPH, *STRENGTH_LINEAR *EOS_LINEAR, Table 1 "
           "ice, Q1 = 0.06, Q2 = 0, hourglass 10 (LAMMPS example values), kernel support "
           "3.6 dx, fix smd/integrate_tlsph"),
-    Style("peri/pmb", "damage", (3,), False, {3: 3.6e5},
+    Style("peri/pmb", "damage", (3,), False, {3: 4.5e5},
           "LAMMPS PERI: prototype microelastic brittle, micromodulus for E = 4 GPa "
           "(nu = 1/4), horizon 3.0002 dx, critical stretch sigma_t/E (the project's "
           "three-point-bending comparison), fix nve"),
@@ -193,7 +193,7 @@ NOT_IMPLEMENTED: tuple[dict, ...] = (
 
 #: the level-ice configuration of the estimate (Table 1 pair settings, damage on)
 LEVEL_ICE_STYLE = Style(
-    "cspm/solid", "level-ice", (2,), True, {2: 3.3e5},
+    "cspm/solid", "level-ice", (2,), True, {2: 4.2e5},
     "ours on the paper's level-ice sheet with its Table 1 settings: viscosity 5 5, "
     "artificial stress 0.5 2.55 principal, density re-initialisation every 20 steps "
     "(Shepard), damage 2.4e6 4.0e6")
@@ -910,17 +910,12 @@ def build_record(measured: dict, failures: list[dict], *, quick: bool, repeats: 
     targets.append(_target("paper level-ice case (5 s, ice only) on 2 ranks: wall minutes",
                            two["wall_s"] / 60.0 if two else None, TARGETS["level_ice_minutes"],
                            "<=", "estimate from the measured level-ice throughput"))
-    load_note = None
-    ones = [x[0] for x in (load_before, load_after) if x is not None] + list(load_samples or [])
     samples = None
     if load_samples:
         samples = {"n": len(load_samples), "min": min(load_samples),
                    "median": _median(load_samples), "max": max(load_samples)}
-    if ones and max(ones) > 0.5:
-        load_note = (f"1-min load average up to {max(ones):.2f} during the measurement (> 0.5"
-                     + (f"; median {samples['median']:.2f} over the runs" if samples else "")
-                     + "): absolute numbers are contaminated by concurrent load; ratios from "
-                     "the same invocation are the robust figures")
+    cpu = [d["cpu_use_pct"] for d in details if d.get("cpu_use_pct") is not None]
+    load_note = _load_note(load_before, samples, min(cpu) if cpu else None)
     try:
         from . import env
 
@@ -964,6 +959,30 @@ def build_record(measured: dict, failures: list[dict], *, quick: bool, repeats: 
                     "bench_wall_seconds": wall_seconds,
                     "date": time.strftime("%Y-%m-%d %H:%M:%S %Z")},
     }
+
+
+#: a measured run whose CPU use (LAMMPS's "% CPU use") is below this waited for a core
+CPU_USE_CONTAMINATED = 90.0
+
+
+def _load_note(load_before, samples: dict | None, min_cpu_use: float | None) -> str | None:
+    """None for a clean measurement, else why the absolute numbers are contaminated: other
+    work at the start (1-min load average > 0.5) or a run that waited for a core (its CPU
+    use below CPU_USE_CONTAMINATED %).  The load during the runs includes the benchmark's
+    own 1-2 ranks, so it is reported but not judged."""
+    why = []
+    if load_before is not None and load_before[0] > 0.5:
+        why.append(f"1-min load average {load_before[0]:.2f} at the start (> 0.5: other work "
+                   "on the machine)")
+    if min_cpu_use is not None and min_cpu_use < CPU_USE_CONTAMINATED:
+        why.append(f"a measured run had {min_cpu_use:.0f}% CPU use (< "
+                   f"{CPU_USE_CONTAMINATED:.0f}%: its ranks waited for a core)")
+    if not why:
+        return None
+    during = (f"; during the runs the 1-min load (including the benchmark's own ranks) had "
+              f"median {samples['median']:.2f}, max {samples['max']:.2f}" if samples else "")
+    return ("; ".join(why) + during + ". Absolute numbers are contaminated by concurrent "
+            "load; ratios from the same invocation are the robust figures")
 
 
 def _git_commit() -> str | None:
@@ -1014,6 +1033,9 @@ def markdown(rec: dict) -> str:
                    "load_average_1min_after_each_run")) else ".")]
     if mach.get("load_note"):
         out.append(f"**Note:** {mach['load_note']}.")
+    else:
+        out.append("Clean measurement: the machine was idle at the start and every measured "
+                   f"run had at least {CPU_USE_CONTAMINATED:.0f}% CPU use.")
     out += ["", "Throughput: atom-steps per second per core, in millions (median of the "
             "repeats, min and max). Pair/Neigh/Comm: shares of the loop time (LAMMPS's MPI "
             "task timing breakdown). Neighbours: per atom within cutoff + skin. Memory: "

@@ -164,9 +164,9 @@ def build_parser() -> argparse.ArgumentParser:
     )
     b.add_argument("--quick", action="store_true",
                    help="only the 20 000-atom 2D and 3D sets and the level-ice sheet, on 1 and "
-                   "2 ranks, about 4 s per run (about 6 minutes in all); default: also the 2D "
-                   "size sweep of ours (5k, 20k, 80k atoms) and about 10 s per run "
-                   "(about 20 minutes)")
+                   "2 ranks, about 4 s per run (about 4 minutes in all on an idle machine); "
+                   "default: also the 2D size sweep of ours (5k, 20k, 80k atoms) and about "
+                   "10 s per run (about 15 minutes)")
     b.add_argument("--repeats", type=_repeats, default=3, metavar="N",
                    help="runs of every configuration; the record gives their median, min and "
                    "max (default 3; at least 3 for a median worth quoting)")
