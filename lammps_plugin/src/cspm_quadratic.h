@@ -51,18 +51,20 @@ inline void quadratic_basis(const double p[3], int dimension, double q[kMaxQuadr
   q[8] = p[1] * p[2];
 }
 
-// Solve M X = E (E = first nrhs unit vectors) by Gauss-Jordan with partial pivoting; M is n x n
-// (row-major, leading dimension kMaxQuadraticTerms), overwritten. Returns false if a pivot is
-// below tol times the largest diagonal entry. X is nrhs x n: row k = row k of M^{-1} (M is
-// symmetric, so the columns of M^{-1} are its rows).
-inline bool solve_first_rows(double M[kMaxQuadraticTerms][kMaxQuadraticTerms], int n, int nrhs,
-                             double tol, double X[3][kMaxQuadraticTerms])
+// Solve M x_k = b_k for the nrhs (<= 3) right-hand sides b_k (the rows of B) by Gauss-Jordan
+// with partial pivoting; M is n x n (row-major, leading dimension kMaxQuadraticTerms) and is
+// not modified. X row k = x_k (for symmetric M: X = B M^{-1}). Returns false if a pivot is
+// below tol times the largest diagonal entry. Shared by the cspm2 gradient and the hourglass
+// control fit.
+inline bool solve_rows(const double M[kMaxQuadraticTerms][kMaxQuadraticTerms],
+                       const double B[3][kMaxQuadraticTerms], int n, int nrhs, double tol,
+                       double X[3][kMaxQuadraticTerms])
 {
   double aug[kMaxQuadraticTerms][kMaxQuadraticTerms + 3];
   double scale = 0.0;
   for (int a = 0; a < n; a++) {
     for (int b = 0; b < n; b++) aug[a][b] = M[a][b];
-    for (int k = 0; k < nrhs; k++) aug[a][n + k] = (a == k) ? 1.0 : 0.0;
+    for (int k = 0; k < nrhs; k++) aug[a][n + k] = B[k][a];
     scale = std::fmax(scale, std::fabs(M[a][a]));
   }
   if (!(scale > 0.0)) return false;
@@ -88,6 +90,15 @@ inline bool solve_first_rows(double M[kMaxQuadraticTerms][kMaxQuadraticTerms], i
   for (int k = 0; k < nrhs; k++)
     for (int a = 0; a < n; a++) X[k][a] = aug[a][n + k];
   return true;
+}
+
+// The first nrhs rows of M^{-1} (M symmetric): solve_rows with the first unit vectors.
+inline bool solve_first_rows(const double M[kMaxQuadraticTerms][kMaxQuadraticTerms], int n,
+                             int nrhs, double tol, double X[3][kMaxQuadraticTerms])
+{
+  double unit[3][kMaxQuadraticTerms] = {};
+  for (int k = 0; k < nrhs; k++) unit[k][k] = 1.0;
+  return solve_rows(M, unit, n, nrhs, tol, X);
 }
 
 // Accumulates the moment matrix of one atom and turns it into gradient rows R (d x nterms,

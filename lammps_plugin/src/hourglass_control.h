@@ -64,47 +64,6 @@ inline void hourglass_basis(const double X[3], double inv_h, int dimension, Hour
   for (int a = 0; a < dimension; a++) q[a] = p[a];
 }
 
-// Solve M Y = B^T for Y (n x 3) with M symmetric n x n (leading dimension kMaxHourglassTerms)
-// and B 3 x n, i.e. G = B M^{-1} (3 x n) written to G. Gauss elimination with partial
-// pivoting; false if a pivot falls below tol times the largest diagonal entry of M.
-inline bool hourglass_solve(const double M[kMaxHourglassTerms][kMaxHourglassTerms],
-                            const double B[3][kMaxHourglassTerms], int n, double tol,
-                            double G[3][kMaxHourglassTerms])
-{
-  double a[kMaxHourglassTerms][kMaxHourglassTerms + 3];
-  double largest_diagonal = 0.0;
-  for (int r = 0; r < n; r++) {
-    for (int c = 0; c < n; c++) a[r][c] = M[r][c];
-    for (int k = 0; k < 3; k++) a[r][n + k] = B[k][r];
-    largest_diagonal = std::fmax(largest_diagonal, std::fabs(M[r][r]));
-  }
-  if (!(largest_diagonal > 0.0)) return false;
-  for (int c = 0; c < n; c++) {
-    int pivot = c;
-    for (int r = c + 1; r < n; r++)
-      if (std::fabs(a[r][c]) > std::fabs(a[pivot][c])) pivot = r;
-    if (!(std::fabs(a[pivot][c]) > tol * largest_diagonal)) return false;
-    if (pivot != c)
-      for (int k = 0; k < n + 3; k++) {
-        const double t = a[c][k];
-        a[c][k] = a[pivot][k];
-        a[pivot][k] = t;
-      }
-    for (int r = c + 1; r < n; r++) {
-      const double factor = a[r][c] / a[c][c];
-      if (factor == 0.0) continue;
-      for (int k = c; k < n + 3; k++) a[r][k] -= factor * a[c][k];
-    }
-  }
-  for (int k = 0; k < 3; k++)
-    for (int r = n - 1; r >= 0; r--) {
-      double sum = a[r][n + k];
-      for (int c = r + 1; c < n; c++) sum -= a[r][c] * G[k][c];
-      G[k][r] = sum / a[r][r];
-    }
-  return true;
-}
-
 // Accumulates M_i and N_i of one atom and solves for its map G_i.
 class HourglassFitter {
  public:
@@ -141,8 +100,9 @@ class HourglassFitter {
     double G[3][kMaxHourglassTerms];
     constexpr double tol = 1.0e-8;
     int used = 0;
-    if (hourglass_solve(M, N_, n_, tol, G)) used = n_;
-    else if (n_ > dim_ && hourglass_solve(M, N_, dim_, tol, G)) used = dim_;
+    // G = N M^{-1} (M symmetric): solve_rows of cspm_quadratic.h, quadratic then linear
+    if (solve_rows(M, N_, n_, 3, tol, G)) used = n_;
+    else if (n_ > dim_ && solve_rows(M, N_, dim_, 3, tol, G)) used = dim_;
     if (used == 0) return 0;
     for (int k = 0; k < 3; k++)
       for (int a = 0; a < used; a++) map[k * kMaxHourglassTerms + a] = G[k][a];
