@@ -5,6 +5,7 @@
 
 #include "pair_cspm_solid.h"
 
+#include "atom_mass.h"
 #include "atom.h"
 #include "comm.h"
 #include "domain.h"
@@ -90,7 +91,7 @@ FixCSPMSolid::~FixCSPMSolid()
 
 double FixCSPMSolid::atom_mass(int i) const
 {
-  return atom->rmass_flag ? atom->rmass[i] : atom->mass[atom->type[i]];
+  return icecspm::atom_mass(atom, i);
 }
 
 void FixCSPMSolid::set_reference_position(int i)

@@ -3,6 +3,8 @@
 
 #include "fix_ice_damping.h"
 
+#include "atom_mass.h"
+
 #include "atom.h"
 #include "comm.h"
 #include "domain.h"
@@ -111,7 +113,7 @@ void FixIceDamping::post_force(int /*vflag*/)
     if (!(mask[i] & groupbit)) continue;
     const double rate = max_rate * damping_ramp(profile, (x[i][axis] - zone_start) * inv_width);
     if (rate == 0.0) continue;
-    const double mass = atom->rmass_flag ? atom->rmass[i] : atom->mass[atom->type[i]];
+    const double mass = atom_mass(atom, i);
     const double coefficient = mass * rate / force->ftm2v;
     double speed_sq = 0.0;
     for (int k = 0; k < 3; k++) {

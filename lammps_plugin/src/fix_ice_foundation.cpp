@@ -3,6 +3,8 @@
 
 #include "fix_ice_foundation.h"
 
+#include "atom_mass.h"
+
 #include "atom.h"
 #include "domain.h"
 #include "error.h"
@@ -109,7 +111,7 @@ void FixIceFoundation::post_force(int /*vflag*/)
     const bool top = (mask[i] & top_groupbit) != 0;
     const double lift = foundation.buoyancy(z);
     const double vent = top ? foundation.ventilation_force(z) : 0.0;
-    const double mass = atom->rmass_flag ? atom->rmass[i] : atom->mass[atom->type[i]];
+    const double mass = atom_mass(atom, i);
     const double weight = apply_weight ? mass * foundation.gravity : 0.0;
     f[i][vertical] += lift + vent - weight;
     local_totals[0] += lift;

@@ -6,6 +6,7 @@
 #include "cspm_correction.h"
 #include "fix_cspm_solid.h"
 
+#include "atom_mass.h"
 #include "atom.h"
 #include "comm.h"
 #include "domain.h"
@@ -383,7 +384,7 @@ double PairCSPMSolid::init_one(int i, int j)
 
 double PairCSPMSolid::atom_mass(int i) const
 {
-  return atom->rmass_flag ? atom->rmass[i] : atom->mass[atom->type[i]];
+  return icecspm::atom_mass(atom, i);
 }
 
 void PairCSPMSolid::grow_work_arrays()

@@ -101,6 +101,12 @@ class FloatingSheet(DamageCase):
                 "edge": np.flatnonzero(col == 0) + 1,
                 "column": col}
 
+    @staticmethod
+    def top_group_lines(ps: ParticleSet, group: str = "ice") -> list[str]:
+        """Group ``top``: the top particle row (ps.info["top"]) that belongs to ``group``."""
+        return [f"group toprow id {' '.join(map(str, ps.info['top']))}",
+                f"group top intersect toprow {group}"]
+
     def foundation_lines(self, group: str = "ice", top: str = "top") -> list[str]:
         return [
             "# buoyancy of Eq. 22 and the ventilation of Eq. 23 (docs/fix_ice_foundation.rst);"
@@ -373,6 +379,8 @@ class Icebreaking(FloatingSheet):
     """
 
     NAME: ClassVar[str] = "icebreaking"
+    #: 2 the structure, 3 the clamp, 4 the ice of the absorbing zone
+    UNBREAKABLE_TYPES: ClassVar[tuple[int, ...]] = (2, 3, 4)
     RESOLUTION_DEFAULTS: ClassVar[dict] = {
         "quick": {},
         "paper": {"E": 4.0e9, "sigma_t": 2.4e6, "sigma_c": 4.0e6, "n_thick": 10,
@@ -550,11 +558,6 @@ class Icebreaking(FloatingSheet):
                            masses={t: self.mass for t in (1, 2, 3, 4)}, box_lo=lo,
                            box_hi=hi, info={"top": ids["top"], "n_sheet": len(sheet)})
 
-    def pair_coeff_lines(self) -> list[str]:
-        return super().pair_coeff_lines() + [
-            f"pair_coeff {t} {t} {fmt(self.E)} {fmt(self.nu)} {fmt(self.rho0)} unbreakable"
-            for t in (2, 3, 4)]
-
     def pair_line(self) -> str:
         return super().pair_line() + (f" friction {fmt(self.friction)}" if self.friction else "")
 
@@ -579,8 +582,7 @@ class Icebreaking(FloatingSheet):
                "group ice type 1 4",
                "group structure type 2",
                "group clamp type 3",
-               f"group toprow id {' '.join(map(str, ps.info['top']))}",
-               "group top intersect toprow ice"]
+               *self.top_group_lines(ps)]
             + self.styles("ice")
             + self.foundation_lines("ice", "top")
             + [f"# absorbing zone before the fixed far end, ramped damping up to {rate:.4g} 1/s",
@@ -751,6 +753,8 @@ class FlexuralPulse(FloatingSheet):
     """
 
     NAME: ClassVar[str] = "absorbing-zone"
+    #: 3 the clamp
+    UNBREAKABLE_TYPES: ClassVar[tuple[int, ...]] = (3,)
     RESOLUTION_DEFAULTS: ClassVar[dict] = {"quick": {}, "paper": {"n_thick": 8}}
 
     E: float = param(4.0e9 / 16.0, SRC_QUICK_ICE, lo=0.0, lo_open=True)
@@ -797,10 +801,6 @@ class FlexuralPulse(FloatingSheet):
                            masses={1: self.mass, 3: self.mass}, box_lo=lo, box_hi=hi,
                            info={**ids})
 
-    def pair_coeff_lines(self) -> list[str]:
-        return super().pair_coeff_lines() + [
-            f"pair_coeff 3 3 {fmt(self.E)} {fmt(self.nu)} {fmt(self.rho0)} unbreakable"]
-
     def body(self, ps):
         e = self.out_every
         edge = ps.info["edge"]
@@ -814,8 +814,7 @@ class FlexuralPulse(FloatingSheet):
             self.header(f"flexural pulse, absorbing zone {self.zone}")
             + ["read_data data.lmp",
                "group ice type 1",
-               f"group toprow id {' '.join(map(str, ps.info['top']))}",
-               "group top intersect toprow ice",
+               *self.top_group_lines(ps),
                f"group edge id {' '.join(map(str, edge))}"]
             + self.styles("ice")
             + self.foundation_lines("ice", "top")

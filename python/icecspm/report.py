@@ -25,7 +25,7 @@ from pathlib import Path
 from .errors import IcecspmError
 
 __all__ = ["Row", "write_json", "read_json", "markdown_table", "text_table", "all_passed",
-           "save_figure", "record_table", "compare_records"]
+           "save_figure", "record_table", "compare_records", "write_details"]
 
 ROW_KEYS = ("case", "quantity", "value", "reference", "reference_source", "rel_error",
             "tolerance", "resolution", "pass")
@@ -201,6 +201,15 @@ def compare_records(rows_a: list[dict], rows_b: list[dict], markdown: bool = Fal
         cells.append([k[0], k[1], _g(ref), _g(va), res(ra), _g(vb), res(rb), _g(delta, ".3g")])
     header = ["case", "quantity", "reference", "value A", "A", "value B", "B", "B - A"]
     return _layout(header, cells, markdown)
+
+
+def write_details(out, name: str, details: dict) -> Path:
+    """Write ``details`` (a validation's raw numbers) as out/NAME.details.json."""
+    out = Path(out)
+    out.mkdir(parents=True, exist_ok=True)
+    path = out / f"{name}.details.json"
+    path.write_text(json.dumps(details, indent=2, default=float) + "\n")
+    return path
 
 
 def save_figure(fig, path) -> Path:

@@ -9,7 +9,6 @@ Figures are written next to the run directories.
 
 from __future__ import annotations
 
-import json
 import sys
 from pathlib import Path
 from typing import Callable, TextIO
@@ -21,7 +20,7 @@ from .cases import (BarWave, FragmentBar, MomentumBlock, OscillatingPlate, Paral
                     Rings, Tension, ThreePointBending)
 from .dumps import read_frames
 from .errors import IcecspmError
-from .report import Row, new_figure, save_figure
+from .report import Row, new_figure, save_figure, write_details
 from .run import run_case
 from .validate_floating import (validate_absorbing_zone, validate_foundation_beam,
                                 validate_icebreaking, validate_thickness_sweep)
@@ -43,10 +42,6 @@ def _stress_tensor(frame) -> np.ndarray:
     s[:, 1, 2] = s[:, 2, 1] = c[5]
     return s
 
-
-def _write_details(out: Path, name: str, details: dict) -> None:
-    out.mkdir(parents=True, exist_ok=True)
-    (out / f"{name}.details.json").write_text(json.dumps(details, indent=2, default=float) + "\n")
 
 
 # ====================================================================== patch test + momentum
@@ -117,7 +112,7 @@ def validate_patch_test(resolution: str = "quick", out="runs/validate", nprocs: 
     rows.append(Row("patch-test", f"linear momentum drift / sum m|v| over {mcase.steps} steps",
                     drift, 0.0, "exact conservation (symmetric form, physics.md §2.4b)", 1e-12,
                     resolution, kind="max"))
-    _write_details(out, "patch-test", details)
+    write_details(out, "patch-test", details)
     return rows
 
 
@@ -152,7 +147,7 @@ def validate_bar_wave(resolution: str = "quick", out="runs/validate", nprocs: in
     ax.set_ylabel("modal amplitude / V")
     ax.legend()
     save_figure(fig, out / "bar_wave_modes.png")
-    _write_details(out, "bar-wave", details)
+    write_details(out, "bar-wave", details)
     return rows
 
 
@@ -198,7 +193,7 @@ def validate_oscillating_plate(resolution: str = "quick", out="runs/validate", n
     a2.set_ylabel("energy [J/m]")
     a2.legend()
     save_figure(fig, out / "oscillating_plate.png")
-    _write_details(out, "oscillating-plate", details)
+    write_details(out, "oscillating-plate", details)
     return rows
 
 
@@ -247,7 +242,7 @@ def validate_rings(resolution: str = "quick", out="runs/validate", nprocs: int =
         ax.set_aspect("equal")
         ax.set_title(f"rings, eps_r = {case.eps_r}: t = {h[-1, 1]:.2e} s, {nfrag} fragments")
         save_figure(fig, out / f"rings_{label}.png")
-    _write_details(out, "rings", details)
+    write_details(out, "rings", details)
     return rows
 
 
@@ -301,7 +296,7 @@ def validate_parallel_restart(resolution: str = "quick", out="runs/validate", np
                         f"restart at {case.steps // 2} + {case.steps // 2} vs {case.steps} "
                         f"steps: max diff of {what}", val, 0.0, src, 1e-12, resolution,
                         kind="max"))
-    _write_details(out, "parallel-restart", details)
+    write_details(out, "parallel-restart", details)
     return rows
 
 
@@ -422,7 +417,7 @@ def validate_tension(resolution: str = "quick", out="runs/validate", nprocs: int
     ax2.set_aspect("equal")
     ax2.set_title(f"uniaxial tension, style defaults: damage at step {last.step}")
     save_figure(fig, out / "tension.png")
-    _write_details(out, "tension", details)
+    write_details(out, "tension", details)
     return rows
 
 
@@ -484,7 +479,7 @@ def validate_fragments(resolution: str = "quick", out="runs/validate", nprocs: i
         ax.set_title(f"{label}: fragments {details[label]['fragment_sizes']}, "
                      f"{details[label]['damaged_atoms']} damaged (grey)", fontsize=9)
     save_figure(fig, out / "fragments.png")
-    _write_details(out, "fragments", details)
+    write_details(out, "fragments", details)
     return rows
 
 
@@ -621,7 +616,7 @@ def validate_three_point_bending(resolution: str = "quick", out="runs/validate",
                         f"s0 = sigma_t/E = {base.replace(model='pmb').pmb_critical_stretch:.4g}",
                         0.04, resolution, kind="info"))
         _plot_bending(base, curves, out / level)
-    _write_details(out, "three-point-bending", details)
+    write_details(out, "three-point-bending", details)
     return rows
 
 

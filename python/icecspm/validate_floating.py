@@ -9,7 +9,6 @@ figures and a details JSON beside the run directories.
 
 from __future__ import annotations
 
-import json
 import sys
 from pathlib import Path
 from typing import TextIO
@@ -19,7 +18,7 @@ import numpy as np
 from . import analytic
 from .dumps import read_frames
 from .floating import FlexuralPulse, FoundationBeam, Icebreaking
-from .report import Row, new_figure, save_figure
+from .report import Row, new_figure, save_figure, write_details
 from .run import run_case
 
 __all__ = ["validate_foundation_beam", "validate_icebreaking", "validate_thickness_sweep",
@@ -30,10 +29,6 @@ SWEEP_THICKNESSES = (0.25, 0.5, 1.0)
 #: validation.md D: fitted exponent of L against h, 0.75 +- 0.08
 SWEEP_EXPONENT, SWEEP_TOLERANCE = 0.75, 0.08
 
-
-def _write_details(out: Path, name: str, details: dict) -> None:
-    out.mkdir(parents=True, exist_ok=True)
-    (out / f"{name}.details.json").write_text(json.dumps(details, indent=2, default=float) + "\n")
 
 
 def validate_foundation_beam(resolution: str = "quick", out="runs/validate", nprocs: int = 1,
@@ -46,7 +41,7 @@ def validate_foundation_beam(resolution: str = "quick", out="runs/validate", npr
     rows, details = case.evaluate(out)
     details["wall_seconds"] = res.wall_seconds
     _plot_deflection(case, out, details)
-    _write_details(out, "foundation-beam", details)
+    write_details(out, "foundation-beam", details)
     return rows
 
 
@@ -86,7 +81,7 @@ def validate_icebreaking(resolution: str = "quick", out="runs/validate", nprocs:
     rows, details = case.evaluate(out)
     case.figures(out)
     details["wall_seconds"] = res.wall_seconds
-    _write_details(out, "icebreaking", details)
+    write_details(out, "icebreaking", details)
     return rows
 
 
@@ -128,7 +123,7 @@ def validate_thickness_sweep(resolution: str = "quick", out="runs/validate", npr
     rows.append(Row("thickness-sweep", "exponent p of L = c h^p", exponent, SWEEP_EXPONENT,
                     "Eq. 7: L ~ (E h^3/k)^(1/4) ~ h^(3/4) (validation.md D: 0.75 +- 0.08)",
                     SWEEP_TOLERANCE / SWEEP_EXPONENT, resolution))
-    _write_details(out, "thickness-sweep", details)
+    write_details(out, "thickness-sweep", details)
     return rows
 
 
@@ -154,7 +149,7 @@ def validate_absorbing_zone(resolution: str = "quick", out="runs/validate", npro
         "target (issue 4: show the measurement with and without)", 0.0, resolution,
         kind="info"))
     _plot_pulse(out, details)
-    _write_details(out, "absorbing-zone", details)
+    write_details(out, "absorbing-zone", details)
     return rows
 
 
