@@ -52,14 +52,14 @@ def test_bar_wave(plugin, tmp_path):
 
 @pytest.mark.slow
 def test_oscillating_plate(plugin, tmp_path):
-    # Known deficiency, measured (docs/pair_cspm_solid.rst, "Known limitations"): the period is
-    # too long, 0.337 s at 5 particles through the thickness (quick) and 0.283 s at 10 (paper)
-    # against 0.2540 s with the default first-order correction (cspm2: 0.280 / 0.269 s); the
-    # default hourglass control removes the odd-even ripple but leaves the period at 0.328 s
-    # (quick): the softness is the first-order surface error, not the mode.
+    # Known deficiency, measured (docs/pair_cspm_solid.rst, "Known limitations"): with the
+    # case's cspm2 + hourglass 1 the period is 0.2714 s at 5 particles through the thickness
+    # (quick, +6.8%) and 0.2616 s at 10 (Gray's resolution, +3.0%) against 0.2540 s. Of the
+    # quick error, +1.0% is Timoshenko shear (the 2D continuum), +2.0% the cell-centred rows,
+    # and the rest a clamp root about one dx inside the wall (dx/L scaling, measured at L and 2L).
     _check("oscillating-plate", tmp_path, known_failures={
-        "period": "plate period above the 3% target: bending of the thin plate and its clamp "
-                  "is too soft at 5-10 particles through the thickness (open problem)"})
+        "period": "plate period above the 3% target at 5 particles through the thickness: "
+                  "shear, cell-centred rows and a clamp root one dx inside the wall"})
 
 
 @pytest.mark.slow
@@ -78,14 +78,9 @@ def test_fragments(plugin, tmp_path):
 
 @pytest.mark.slow
 def test_three_point_bending(plugin, tmp_path):
-    # three runs of the 47x5x5 beam (two speeds, and LAMMPS peri/pmb): 2 ranks.
-    # Known deficiency, measured: with the default first-order correction the beam is too soft
-    # in bending, slope 2.085e6 N/m against 48EI/L0^3 = 3.028e6 (-31%; Timoshenko 2.902e6) at
-    # 5 particles through the thickness; correction cspm2 gives 2.906e6 (-4.0%, passes). The
-    # default hourglass control leaves it at 2.119e6 (-30%): the softness is not the mode.
-    _check("three-point-bending", tmp_path, nprocs=2, known_failures={
-        "elastic slope P/deflection": "first-order CSPM bends too softly at 5 particles "
-                                      "through the beam's depth (slope -31% of 48EI/L0^3)"})
+    # three runs of the 47x5x5 beam (two speeds, and LAMMPS peri/pmb): 2 ranks. The case uses
+    # cspm2: first-order cspm bends too softly here (slope -31% of 48EI/L0^3, measured).
+    _check("three-point-bending", tmp_path, nprocs=2)
 
 
 @pytest.mark.slow

@@ -622,7 +622,16 @@ class OscillatingPlate(SolidCase):
     thickness: float = param(0.02, SRC_GRAY + ": H", lo=0.0, lo_open=True)
     clamp_fraction: float = param(0.25, SRC_GRAY + ": clamped over L/4 inside the wall",
                                   lo=0.0, hi=1.0, lo_open=True)
-    eps_r: float = param(0.3, SRC_GRAY + ": artificial stress eps = 0.3, n = 4", lo=0.0, hi=1.0)
+    eps_r: float = param(0.0, "measured: off (Gray's eps = 0.3, n = 4 lengthened the period "
+                         "by 2.3% at dx = 0.004, cspm2; the small-amplitude plate is stable "
+                         "without it)", lo=0.0, hi=1.0)
+    correction: str = param("cspm2", "measured: first-order cspm bends the thin plate too "
+                            "softly (0.337 / 0.283 s at 5 / 10 particles through H; with "
+                            "cspm2 and hourglass 1: 0.271 / 0.262 s)",
+                            choices=("cspm", "cspm2", "none"))
+    hourglass: float = param(1.0, "measured: without it cspm2 at dx = 0.002 lost 59% of the "
+                             "energy in 2.25 periods to an odd-even mode and the period "
+                             "drifted; with C = 1 energy stays within 0.5%", lo=0.0, hi=1.0)
     vf: float = param(0.01, "physics.md §9.1: V_f <= 0.01 for the linear check", lo=0.0,
                       hi=0.05, lo_open=True)
     dx: float = param(0.004, "lead's brief: quick 0.004 (5 through H), paper 0.002 (Gray)",
@@ -1236,6 +1245,11 @@ class ThreePointBending(DamageCase):
     level: str = param("coarse", "grid: coarse = 47x5x5 (quick); SPH1/2/3 = 93x10x10, "
                        "140x15x15, 186x20x20 (" + SRC_3PB + ": resolutions); dx = height/n",
                        choices=tuple(TPB_LEVELS))
+    correction: str = param("cspm2", "measured (coarse 47x5x5, 2 ranks): first-order cspm "
+                            "gives an elastic slope 31% below 48EI/L0^3, cspm2 4.0% below "
+                            "(0.15% above Timoshenko) with the two-speed strength ratio "
+                            "0.996; paper grids with cspm2 not run",
+                            choices=("cspm", "cspm2", "none"))
     E: float = param(6.81e9, SRC_3PB + ": E_Pa", lo=0.0, lo_open=True)
     nu: float = param(0.33, SRC_3PB + ": nu", lo=-1.0, hi=0.5, lo_open=True, hi_open=True)
     rho0: float = param(896.977, SRC_3PB + ": rho", lo=0.0, lo_open=True)
