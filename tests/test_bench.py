@@ -27,7 +27,7 @@ def _tiny(dim: int) -> Block:
 
 
 def _all_configs():
-    for st in bench.STYLES:
+    for st in bench.STYLES + bench.OPTION_STYLES:
         for dim in st.dims:
             yield st, dim
 
@@ -97,8 +97,10 @@ def test_deck_renders(tmp_path, st, dim):
     assert info["dt"] > 0 and info["steps"] == 30 and info["warmup"] == 7
     if st.style == "cspm/solid":
         assert "fix solid all cspm/solid cfl 0.25" in text
-        assert ("damage" in text.split("pair_style", 1)[1].splitlines()[0]) == (
-            st.variant == "damage")
+        pair_line = text.split("pair_style", 1)[1].splitlines()[0]
+        assert ("damage" in pair_line) == (st.variant == "damage")
+        assert ("correction cspm2" in pair_line) == st.variant.startswith("cspm2")
+        assert ("hourglass 1" in pair_line) == (st.variant == "cspm2-hourglass")
 
 
 @pytest.mark.parametrize("dim", [2, 3])
@@ -134,8 +136,10 @@ def test_plan_sets_and_steps():
     sizes = {(c.block.dim, c.block.natoms) for c in quick}
     assert sizes == {(2, 19881), (3, 19683), (2, 10000)}
     assert {c.ranks for c in quick} == {1, 2}
-    # 4 styles in 2D, 5 in 3D, the level-ice sheet, on 1 and 2 ranks
-    assert len(quick) == 2 * (4 + 5 + 1)
+    # 4 styles in 2D, 5 in 3D, the level-ice sheet, on 1 and 2 ranks; 2 options x 2D/3D, 1 rank
+    assert len(quick) == 2 * (4 + 5 + 1) + 4
+    assert {(c.style.variant, c.block.dim, c.ranks) for c in quick if c.group == "options"} == {
+        (v, d, 1) for v in ("cspm2", "cspm2-hourglass") for d in (2, 3)}
     sweep = sorted(c.block.natoms for c in full if c.group == "sweep")
     assert sweep == [5041, 80089]
     lo, hi = bench.MODES["quick"][1:]
@@ -217,6 +221,7 @@ def test_targets_ratios_scaling_and_estimate():
         _fake("cspm/solid", "elastic", 3, n3, 1, [0.1e6, 0.1e6, 0.1e6]),
         _fake("smd/tlsph", "elastic", 3, n3, 1, [0.05e6, 0.05e6, 0.05e6]),
         _fake("cspm/solid", "level-ice", 2, nl, 2, [0.5e6, 0.5e6, 0.5e6]),
+        _fake("cspm/solid", "cspm2", 2, n2, 1, [0.4e6, 0.4e6, 0.4e6]),
     ])
     rec = bench.build_record(measured, [], quick=True, repeats=3,
                              load_before=(1.5, 1.0, 1.0), load_after=(0.2, 0.2, 0.2))
@@ -240,6 +245,11 @@ def test_targets_ratios_scaling_and_estimate():
         ("cspm/solid elastic", "smd/tlsph elastic", 2),
         ("cspm/solid damage", "smd/tlsph elastic", 2),
         ("cspm/solid elastic", "smd/tlsph elastic", 3)}
+    # options: cost over the elastic default from the same record; unmeasured ones left out
+    assert rec["options"] == [{"variant": "cspm2", "dim": 2, "ranks": 1,
+                               "atom_steps_per_s_per_core": pytest.approx(0.4e6),
+                               "cost_over_elastic": pytest.approx(3.0)}]
+    assert "## Cost of options of ours" in bench.markdown(rec)
     est = rec["level_ice_estimate"]
     steps = math.ceil(5.0 / est["dt_s"])
     assert est["steps"] == steps and est["dt_s"] < est["fix_stable_dt_at_rest_s"]

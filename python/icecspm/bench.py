@@ -184,6 +184,19 @@ STYLES: tuple[Style, ...] = (
           "three-point-bending comparison), fix nve"),
 )
 
+#: options of ours whose cost a user weighs (1 rank, both blocks): the second-order correction
+#: the floating, plate and bending cases use, and with it the hourglass control of the plate
+OPTION_STYLES: tuple[Style, ...] = (
+    Style("cspm/solid", "cspm2", (2, 3), True, {2: 3.0e5, 3: 6.5e4},
+          "ours with correction cspm2 (quadratic least-squares gradient; the floating-ice, "
+          "plate and three-point-bending cases use it)"),
+    Style("cspm/solid", "cspm2-hourglass", (2, 3), True, {2: 1.7e5, 3: 2.5e4},
+          "ours with correction cspm2 and hourglass 1 quadratic (the plate case)"),
+)
+#: pair_style keywords of each cspm/solid variant, after h and dx
+OPTION_KEYWORDS = {"cspm2": "correction cspm2",
+                   "cspm2-hourglass": "correction cspm2 hourglass 1 quadratic"}
+
 #: style variants issue 6 asks for that do not exist yet: listed, never measured
 NOT_IMPLEMENTED: tuple[dict, ...] = (
     {"style": "cspm/water", "variant": "water",
@@ -200,7 +213,7 @@ LEVEL_ICE_STYLE = Style(
 
 
 def style_by_name(style: str, variant: str) -> Style:
-    for s in STYLES + (LEVEL_ICE_STYLE,):
+    for s in STYLES + OPTION_STYLES + (LEVEL_ICE_STYLE,):
         if s.style == style and s.variant == variant:
             return s
     raise IcecspmError(f"no benchmark style {style} {variant}; accepted: "
@@ -302,6 +315,8 @@ def _deck_body(st: Style, block: Block) -> tuple[list[str], list[str], list[str]
             pair = f"pair_style cspm/solid {_fmt(h)} {_fmt(dx)}"
             if st.variant == "damage":
                 pair += f" damage {_fmt(m['sigma_t'])} {_fmt(m['sigma_c'])}"
+            elif st.variant in OPTION_KEYWORDS:
+                pair += " " + OPTION_KEYWORDS[st.variant]
             dt = solid_dt(block)
             info["dt_rule"] = f"{DT_FACTOR} x the fix's estimate at |v| = {V0} sqrt(dim) m/s"
         body = [f"mass 1 {_fmt(m['rho'] * vol)}",
@@ -568,7 +583,7 @@ class Config:
     ranks: int
     steps: int
     warmup: int
-    group: str = "main"  # main | sweep | level-ice
+    group: str = "main"  # main | options | sweep | level-ice
 
     @property
     def key(self) -> tuple:
@@ -609,6 +624,9 @@ def plan(quick: bool = True, ranks=(1, 2)) -> list[Config]:
             steps = choose_steps(st, block, target, lo, hi)
             for r in ranks:
                 out.append(Config(st, block, r, steps, max(5, steps // 10)))
+        for st in OPTION_STYLES:
+            steps = choose_steps(st, block, target, lo, hi)
+            out.append(Config(st, block, 1, steps, max(5, steps // 10), group="options"))
     steps = choose_steps(LEVEL_ICE_STYLE, LEVEL_ICE, target, lo, hi)
     for r in ranks:
         out.append(Config(LEVEL_ICE_STYLE, LEVEL_ICE, r, steps, max(5, steps // 10),
@@ -835,7 +853,7 @@ def build_record(measured: dict, failures: list[dict], *, quick: bool, repeats: 
     """The JSON record: results (exactly :data:`RESULT_KEYS`), details (same keys first),
     ratios, scaling, size sweep, targets, the level-ice estimate, machine and settings."""
     pairs = [_summary(ms) for ms in measured.values()]
-    order = [(s.style, s.variant) for s in STYLES + (LEVEL_ICE_STYLE,)]
+    order = [(s.style, s.variant) for s in STYLES + OPTION_STYLES + (LEVEL_ICE_STYLE,)]
 
     def rank(p):
         r = p[0]
@@ -884,6 +902,15 @@ def build_record(measured: dict, failures: list[dict], *, quick: bool, repeats: 
 
     def ratio(a, b):
         return None if a is None or b is None else a / b
+
+    options = []
+    for st in OPTION_STYLES:
+        for dim in st.dims:
+            r_opt, r_el = rate(st.style, st.variant, dim), rate("cspm/solid", "elastic", dim)
+            if r_opt is not None:
+                options.append({"variant": st.variant, "dim": dim, "ranks": 1,
+                                "atom_steps_per_s_per_core": r_opt,
+                                "cost_over_elastic": ratio(r_el, r_opt)})
 
     targets = []
     for dim, key_abs, key_ratio in ((2, "ours_2d", "ratio_tlsph_2d"), (3, "ours_3d",
@@ -934,6 +961,7 @@ def build_record(measured: dict, failures: list[dict], *, quick: bool, repeats: 
         "ratios": ratios,
         "scaling": scaling,
         "size_sweep": sweep_rec,
+        "options": options,
         "targets": targets,
         "level_ice_estimate": est,
         "not_implemented": list(NOT_IMPLEMENTED),
@@ -1068,6 +1096,13 @@ def markdown(rec: dict) -> str:
             "| style | variant | dim | atoms | efficiency |", "|---|---|---|---|---|"]
     out += [f"| {x['style']} | {x['variant']} | {x['dim']} | {x['natoms']} | "
             f"{x['efficiency_2_ranks']:.2f} |" for x in rec["scaling"]]
+    if rec.get("options"):
+        out += ["", "## Cost of options of ours (1 rank)", "",
+                "Cost = the elastic default's rate / the option's rate (the same block and "
+                "invocation).", "", "| variant | dim | M/s/core | cost over elastic |",
+                "|---|---|---|---|"]
+        out += [f"| {x['variant']} | {x['dim']} | {_m(x['atom_steps_per_s_per_core'])} | "
+                f"{_f(x['cost_over_elastic'], '.2f')} |" for x in rec["options"]]
     sw = rec.get("size_sweep")
     if sw:
         out += ["", f"## Size sweep: {sw['style']}", "", "| atoms | ns per atom-step |",
