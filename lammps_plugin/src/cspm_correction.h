@@ -20,16 +20,26 @@
 
 namespace icecspm {
 
-// accumulate -V W'/r x x^T into A (6 components)
+// accumulate -V W'/r x x^T into A (6 components); DIM = 2 touches only xx, yy and xy (the
+// plane problem, dx[2] = 0)
+template <int DIM>
 inline void correction_add(double a[6], double volume_dw_over_r, const double dx[3])
 {
+  static_assert(DIM == 2 || DIM == 3, "correction_add: dimension 2 or 3");
   const double c = -volume_dw_over_r;
   a[XX] += c * dx[0] * dx[0];
   a[YY] += c * dx[1] * dx[1];
-  a[ZZ] += c * dx[2] * dx[2];
   a[XY] += c * dx[0] * dx[1];
-  a[XZ] += c * dx[0] * dx[2];
-  a[YZ] += c * dx[1] * dx[2];
+  if (DIM == 3) {
+    a[ZZ] += c * dx[2] * dx[2];
+    a[XZ] += c * dx[0] * dx[2];
+    a[YZ] += c * dx[1] * dx[2];
+  }
+}
+
+inline void correction_add(double a[6], double volume_dw_over_r, const double dx[3])
+{
+  correction_add<3>(a, volume_dw_over_r, dx);
 }
 
 // Regularised inverse of the 2D correction matrix (xx, yy, xy used; zz/xz/yz of the result set

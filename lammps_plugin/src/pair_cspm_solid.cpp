@@ -463,7 +463,9 @@ void PairCSPMSolid::compute(int eflag, int vflag)
     density_for_volume = volume_density;
   }
 
-  pass_gradients(density_for_volume, advance);
+  const bool plane = domain->dimension == 2;
+  if (plane) pass_gradients<2>(density_for_volume, advance);
+  else pass_gradients<3>(density_for_volume, advance);
   if (advance && damage_on) update_damage();
 
   comm_mode = CommMode::STATE;
@@ -471,7 +473,8 @@ void PairCSPMSolid::compute(int eflag, int vflag)
                                (hourglass_coeff > 0.0 ? kHourglassMapValues : 0));
 
   prepare_stress();
-  pass_forces(advance);
+  if (plane) pass_forces<2>(advance);
+  else pass_forces<3>(advance);
 }
 
 /* ---------------------------------------------------------------------------------------------
@@ -579,34 +582,40 @@ void PairCSPMSolid::reinitialise_density(const double *density)
    pass 1: correction matrix, corrected velocity gradient, rates, XSPH; optionally advance
 ------------------------------------------------------------------------------------------------ */
 
+// DIM = 2: the z components of positions and velocities are not read (a 2D run keeps them 0)
+template <int DIM>
 void PairCSPMSolid::pass_gradients(const double *density, bool advance)
 {
-  double **x = atom->x;
-  double **vest = atom->vest;
-  int *type = atom->type;
+  const double *const x0 = atom->x[0];    // LAMMPS per-atom arrays are contiguous, 3 per atom
+  const double *const vest0 = atom->vest[0];
+  const int *const type = atom->type;
   double *rho = atom->rho;
   double *drho = atom->drho;
-  const int dim = domain->dimension;
   double **stress = fix->deviatoric_stress();
   double **xsph = fix->xsph_velocity();
   const double support_sq = kernel.support_radius() * kernel.support_radius();
   const bool with_xsph = xsph_eps > 0.0;
   const double inv_h = 1.0 / kernel.smoothing_length();
   const int inum = list->inum;
-  int *ilist = list->ilist;
-  int *numneigh = list->numneigh;
+  const int *ilist = list->ilist;
+  const int *numneigh = list->numneigh;
   int **firstneigh = list->firstneigh;
+  const char *const solid = solid_type.data();
 
   const int nall = atom->nlocal + atom->nghost;
   for (int i = 0; i < nall; i++) {
     mass_of[i] = atom_mass(i);
-    volume_of[i] = solid_type[type[i]] ? mass_of[i] / density[i] : 0.0;
+    volume_of[i] = solid[type[i]] ? mass_of[i] / density[i] : 0.0;
   }
 
   const int nlocal = atom->nlocal;
   kernels_begin.assign(nlocal, 0);
   kernels_end.assign(nlocal, 0);
-  neighbour_kernels.clear();
+  std::size_t slots = 0;
+  for (int ii = 0; ii < inum; ii++) slots += numneigh[ilist[ii]];
+  if (neighbour_kernels.size() < slots) neighbour_kernels.resize(slots);
+  NeighbourKernel *const cache = neighbour_kernels.data();
+  int cached = 0;
   const bool with_hourglass = hourglass_coeff > 0.0;
   hourglass_begin.assign(nlocal, 0);
   hourglass_end.assign(nlocal, 0);
@@ -614,48 +623,53 @@ void PairCSPMSolid::pass_gradients(const double *density, bool advance)
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
     const int itype = type[i];
-    kernels_begin[i] = kernels_end[i] = static_cast<int>(neighbour_kernels.size());
+    kernels_begin[i] = kernels_end[i] = cached;
     hourglass_begin[i] = hourglass_end[i] = static_cast<int>(hourglass_pairs.size());
-    if (!solid_type[itype]) continue;
+    if (!solid[itype]) continue;
     if (with_hourglass) fit_hourglass_map(i);
     double A[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
     double B[3][3] = {{0.0}};
     double xs[3] = {0.0, 0.0, 0.0};
     const double rho_i = density[i];
+    const double *xi = x0 + 3 * i;
+    const double *vi = vest0 + 3 * i;
     const int *jlist = firstneigh[i];
     const int jnum = numneigh[i];
     const char *bonded = bond_slots(i);
-    QuadraticFit fit(dim);
+    QuadraticFit fit(DIM);
     for (int jj = 0; jj < jnum; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
-      if (!solid_type[type[j]]) continue;
-      const double d[3] = {x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]};
-      const double rsq = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+      if (!solid[type[j]]) continue;
+      const double *xj = x0 + 3 * j;
+      double d[3] = {xi[0] - xj[0], xi[1] - xj[1], 0.0};
+      if (DIM == 3) d[2] = xi[2] - xj[2];
+      double rsq = d[0] * d[0] + d[1] * d[1];
+      if (DIM == 3) rsq += d[2] * d[2];
       if (rsq >= support_sq || rsq == 0.0) continue;
       const double r = std::sqrt(rsq);
       double w, dw;
       kernel.value_and_derivative(r, w, dw);
       const double dw_over_r = dw / r;
-      neighbour_kernels.push_back({j, jj, w, dw_over_r});
+      cache[cached++] = {j, jj, w, dw_over_r, r};
       if (bonded && !bonded[jj]) continue;
-      const double dv[3] = {vest[j][0] - vest[i][0], vest[j][1] - vest[i][1], vest[j][2] - vest[i][2]};
+      const double *vj = vest0 + 3 * j;
+      double dv[3] = {vj[0] - vi[0], vj[1] - vi[1], 0.0};
+      if (DIM == 3) dv[2] = vj[2] - vi[2];
       if (correction == Correction::CSPM2) {
         const double p[3] = {-d[0] * inv_h, -d[1] * inv_h, -d[2] * inv_h};
         fit.add(p, volume_of[j] * w);
       } else {
         const double vfac = volume_of[j] * dw_over_r;    // V_j W'/r ; grad_i W_ij = (W'/r) d
-        correction_add(A, vfac, d);
-        for (int a = 0; a < 3; a++)
-          for (int b = 0; b < 3; b++) B[a][b] += vfac * dv[a] * d[b];
+        correction_add<DIM>(A, vfac, d);
+        for (int a = 0; a < DIM; a++)
+          for (int b = 0; b < DIM; b++) B[a][b] += vfac * dv[a] * d[b];
       }
       if (with_xsph) {
         const double xw = 2.0 * mass_of[j] / (rho_i + density[j]) * w;
-        xs[0] += xw * dv[0];
-        xs[1] += xw * dv[1];
-        xs[2] += xw * dv[2];
+        for (int k = 0; k < DIM; k++) xs[k] += xw * dv[k];
       }
     }
-    kernels_end[i] = static_cast<int>(neighbour_kernels.size());
+    kernels_end[i] = cached;
     double *ainv = correction_inverse[i];
     double L[3][3] = {{0.0}};
     if (correction == Correction::CSPM2) {
@@ -663,33 +677,36 @@ void PairCSPMSolid::pass_gradients(const double *density, bool advance)
       set_identity(ainv);
       double *rows = quadratic_rows[i];
       fit.rows(rows);
-      const NeighbourKernel *last = neighbour_kernels.data() + kernels_end[i];
-      for (const NeighbourKernel *nk = neighbour_kernels.data() + kernels_begin[i]; nk != last; ++nk) {
+      const NeighbourKernel *last = cache + kernels_end[i];
+      for (const NeighbourKernel *nk = cache + kernels_begin[i]; nk != last; ++nk) {
         const int j = nk->j;
         if (bonded && !bonded[nk->slot]) continue;
-        const double p[3] = {(x[j][0] - x[i][0]) * inv_h, (x[j][1] - x[i][1]) * inv_h,
-                             (x[j][2] - x[i][2]) * inv_h};
+        const double *xj = x0 + 3 * j;
+        const double *vj = vest0 + 3 * j;
+        const double p[3] = {(xj[0] - xi[0]) * inv_h, (xj[1] - xi[1]) * inv_h,
+                             DIM == 3 ? (xj[2] - xi[2]) * inv_h : 0.0};
         double g[3];
-        quadratic_weight(rows, dim, p, volume_of[j] * nk->w * inv_h, g);
-        const double dv[3] = {vest[j][0] - vest[i][0], vest[j][1] - vest[i][1], vest[j][2] - vest[i][2]};
-        for (int a = 0; a < 3; a++)
-          for (int b = 0; b < 3; b++) L[a][b] += dv[a] * g[b];
+        quadratic_weight(rows, DIM, p, volume_of[j] * nk->w * inv_h, g);
+        double dv[3] = {vj[0] - vi[0], vj[1] - vi[1], 0.0};
+        if (DIM == 3) dv[2] = vj[2] - vi[2];
+        for (int a = 0; a < DIM; a++)
+          for (int b = 0; b < DIM; b++) L[a][b] += dv[a] * g[b];
       }
     } else {
       if (correction == Correction::CSPM) {
-        if (dim == 2) correction_inverse_2d(A, eig_floor, ainv);
+        if (DIM == 2) correction_inverse_2d(A, eig_floor, ainv);
         else correction_inverse_3d(A, eig_floor, ainv);
       } else {
         set_identity(ainv);
       }
       double M[3][3];
       sym_to_matrix(ainv, M);
-      for (int a = 0; a < 3; a++)
-        for (int b = 0; b < 3; b++) L[a][b] = B[a][0] * M[0][b] + B[a][1] * M[1][b] + B[a][2] * M[2][b];
-    }
-    if (dim == 2) {
-      L[0][2] = L[1][2] = L[2][0] = L[2][1] = L[2][2] = 0.0;
-      xs[2] = 0.0;
+      for (int a = 0; a < DIM; a++)
+        for (int b = 0; b < DIM; b++) {
+          double sum = 0.0;
+          for (int c = 0; c < DIM; c++) sum += B[a][c] * M[c][b];
+          L[a][b] = sum;
+        }
     }
     drho[i] = -rho[i] * (L[0][0] + L[1][1] + L[2][2]);
     materials[itype].deviatoric_stress_rate(L, stress[i], stress_rate[i]);
@@ -703,7 +720,7 @@ void PairCSPMSolid::pass_gradients(const double *density, bool advance)
   double *rho_prev = fix->previous_density();
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
-    if (!solid_type[type[i]]) continue;
+    if (!solid[type[i]]) continue;
     rho_prev[i] = rho[i];
     rho[i] += dt * drho[i];
     for (int k = 0; k < 6; k++) stress[i][k] += dt * stress_rate[i][k];
@@ -753,14 +770,16 @@ void PairCSPMSolid::prepare_stress()
    pass 2: forces
 ------------------------------------------------------------------------------------------------ */
 
+// DIM = 2: the z components of positions, velocities and forces are not touched
+template <int DIM>
 void PairCSPMSolid::pass_forces(bool advance)
 {
-  double **x = atom->x;
+  const double *const x0 = atom->x[0];    // LAMMPS per-atom arrays are contiguous, 3 per atom
+  const double *const vest0 = atom->vest[0];
   double **v = atom->v;
-  double **vest = atom->vest;
   double **f = atom->f;
-  int *type = atom->type;
-  double *rho = atom->rho;
+  const int *const type = atom->type;
+  const double *const rho = atom->rho;
   const double h = kernel.smoothing_length();
   const double eta_sq = 0.01 * h * h;
   const bool viscous = (visc_alpha > 0.0 || visc_beta > 0.0);
@@ -768,15 +787,15 @@ void PairCSPMSolid::pass_forces(bool advance)
   const bool difference_form = (form == MomentumForm::DIFFERENCE);
   const double inv_w_dx = 1.0 / kernel_at_spacing;
   const double inv_h = 1.0 / h;
-  const int dim = domain->dimension;
   const int inum = list->inum;
-  int *ilist = list->ilist;
+  const int *ilist = list->ilist;
   tagint *tag = atom->tag;
   const double *damage = fix->damage();
   const double contact_range = particle_spacing;
-  const double contact_area = domain->dimension == 2 ? 1.0 : particle_spacing;    // dx^(d-2)
+  const double contact_area = DIM == 2 ? 1.0 : particle_spacing;    // dx^(d-2)
   const double broken_damage = 1.0 - 1.0e-6;
   const bool with_friction = contact_friction > 0.0;
+  const NeighbourKernel *const cache = neighbour_kernels.data();
 
   dt_stable_local = 1.0e300;
   for (int ii = 0; ii < inum; ii++) {
@@ -788,31 +807,33 @@ void PairCSPMSolid::pass_forces(bool advance)
     const double *sigma_i = total_stress[i];
     const double *sc_i = stress_correction[i];
     const double *art_i = artificial[i];
+    const double *xi = x0 + 3 * i;
+    const double *vi = vest0 + 3 * i;
     const double rho_i = rho[i];
     const double inv_rho_i = inverse_density[i];
     double acc[3] = {0.0, 0.0, 0.0};
     double contact[3] = {0.0, 0.0, 0.0};
     double phi_max = 0.0;
     char *bonded = damage_on ? bond_flag.data() + bond_offset[i] : nullptr;
-    const NeighbourKernel *first = neighbour_kernels.data() + kernels_begin[i];
-    const NeighbourKernel *last = neighbour_kernels.data() + kernels_end[i];
-    for (const NeighbourKernel *nk = first; nk != last; ++nk) {
+    const NeighbourKernel *last = cache + kernels_end[i];
+    for (const NeighbourKernel *nk = cache + kernels_begin[i]; nk != last; ++nk) {
       const int j = nk->j;
-      const int jj = nk->slot;
       const int jtype = type[j];
-      const double d[3] = {x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]};
-      const double rsq = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
-      const double w = nk->w;
+      const double *xj = x0 + 3 * j;
+      const double *vj = vest0 + 3 * j;
+      double d[3] = {xi[0] - xj[0], xi[1] - xj[1], 0.0};
+      if (DIM == 3) d[2] = xi[2] - xj[2];
       const double fac = nk->dw_over_r;
       const double grad[3] = {fac * d[0], fac * d[1], fac * d[2]};
-      const double dvdx = (vest[i][0] - vest[j][0]) * d[0] + (vest[i][1] - vest[j][1]) * d[1] +
-          (vest[i][2] - vest[j][2]) * d[2];
+      double dvdx = (vi[0] - vj[0]) * d[0] + (vi[1] - vj[1]) * d[1];
+      if (DIM == 3) dvdx += (vi[2] - vj[2]) * d[2];
 
       if (bonded) {
         // a bond breaks for good once either end is fully damaged or it is stretched beyond
         // the tensile failure strain (symmetric in i and j, so both owners decide alike
         // without communication)
-        const double r = std::sqrt(rsq);
+        const int jj = nk->slot;
+        const double r = nk->r;
         if (bonded[jj] && advance &&
             (std::fmax(damage[i], damage[j]) >= broken_damage ||
              (!unbreakable_type[itype] && !unbreakable_type[jtype] &&
@@ -828,54 +849,45 @@ void PairCSPMSolid::pass_forces(bool advance)
             const double stiffness = contact_scale * contact_area * 0.5 *
                 (mat_i.youngs_modulus + materials[jtype].youngs_modulus);
             const double inv_r = 1.0 / r;
-            const double reduced_mass = mass_of[i] * mass_of[j] / (mass_of[i] + mass_of[j]);
             // spring + normal dashpot at the damping ratio zeta of the pair's reduced mass,
             // never pulling: an inelastic contact that does not bounce
             double normal_force = stiffness * (contact_range - r);
             if (contact_damping > 0.0) {
+              const double reduced_mass = mass_of[i] * mass_of[j] / (mass_of[i] + mass_of[j]);
               const double dashpot = 2.0 * contact_damping * std::sqrt(stiffness * reduced_mass);
               normal_force = std::fmax(0.0, normal_force - dashpot * dvdx * inv_r);
             }
-            for (int k = 0; k < 3; k++) contact[k] += normal_force * inv_r * d[k];
+            for (int k = 0; k < DIM; k++) contact[k] += normal_force * inv_r * d[k];
             if (with_friction) {
               // Coulomb friction against the tangential sliding velocity, |F_t| <= mu |F_n|;
               // below the slip limit a viscous stick force that at most halves the pair's
               // relative tangential velocity in one step (stable at any stiffness)
-              double slip[3];
+              double slip[3] = {0.0, 0.0, 0.0};
               const double closing = dvdx * inv_r * inv_r;
-              for (int k = 0; k < 3; k++) slip[k] = (vest[i][k] - vest[j][k]) - closing * d[k];
+              for (int k = 0; k < DIM; k++) slip[k] = (vi[k] - vj[k]) - closing * d[k];
               const double slip_speed =
                   std::sqrt(slip[0] * slip[0] + slip[1] * slip[1] + slip[2] * slip[2]);
               if (slip_speed > 0.0) {
+                const double reduced_mass = mass_of[i] * mass_of[j] / (mass_of[i] + mass_of[j]);
                 const double stick = 0.5 * reduced_mass / update->dt * slip_speed;
                 const double tangential = std::fmin(contact_friction * normal_force, stick) / slip_speed;
-                for (int k = 0; k < 3; k++) contact[k] -= tangential * slip[k];
+                for (int k = 0; k < DIM; k++) contact[k] -= tangential * slip[k];
               }
             }
           }
           // the viscosity damps the contact only: separate bodies approaching each other
           // inside the kernel support but not yet touching feel nothing
           if (viscous && dvdx < 0.0 && r < contact_range) {
+            const double rsq = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
             const double phi = h * dvdx / (rsq + eta_sq);
             const double c_mean = 0.5 * (mat_i.bulk_sound_speed + materials[jtype].bulk_sound_speed);
             const double visc = (-visc_alpha * c_mean * phi + visc_beta * phi * phi) / (0.5 * (rho_i + rho[j]));
             const double mj = mass_of[j];
-            for (int k = 0; k < 3; k++) acc[k] -= mj * visc * grad[k];
+            for (int k = 0; k < DIM; k++) acc[k] -= mj * visc * grad[k];
             if (-phi > phi_max) phi_max = -phi;
           }
           continue;
         }
-      }
-      double gi[3], gpair[3];
-      if (correction == Correction::CSPM) {
-        double gj[3];
-        sym_apply(ainv_i, grad, gi);
-        sym_apply(correction_inverse[j], grad, gj);
-        gpair[0] = 0.5 * (gi[0] + gj[0]);
-        gpair[1] = 0.5 * (gi[1] + gj[1]);
-        gpair[2] = 0.5 * (gi[2] + gj[2]);
-      } else {
-        for (int k = 0; k < 3; k++) gi[k] = gpair[k] = grad[k];
       }
       const double mj = mass_of[j];
       const double rho_j = rho[j];
@@ -884,74 +896,81 @@ void PairCSPMSolid::pass_forces(bool advance)
         const double p_ij[3] = {-d[0] * inv_h, -d[1] * inv_h, -d[2] * inv_h};
         const double p_ji[3] = {d[0] * inv_h, d[1] * inv_h, d[2] * inv_h};
         double g_ij[3], g_ji[3];
-        quadratic_weight(quadratic_rows[i], dim, p_ij, volume_of[j] * w * inv_h, g_ij);
+        quadratic_weight(quadratic_rows[i], DIM, p_ij, volume_of[j] * nk->w * inv_h, g_ij);
         const double *sigma_j = total_stress[j];
         double s_g_i[3], s_g_j[3];
         if (difference_form) {
           double dsig[6];
           for (int k = 0; k < 6; k++) dsig[k] = sigma_j[k] - sigma_i[k];
           sym_apply(dsig, g_ij, s_g_i);
-          for (int k = 0; k < 3; k++) acc[k] += inv_rho_i * s_g_i[k];
+          for (int k = 0; k < DIM; k++) acc[k] += inv_rho_i * s_g_i[k];
         } else {
           // (1/m_i) [V_i sigma_i g_ij - V_j sigma_j g_ji]: the adjoint of L_i
-          quadratic_weight(quadratic_rows[j], dim, p_ji, volume_of[i] * w * inv_h, g_ji);
+          quadratic_weight(quadratic_rows[j], DIM, p_ji, volume_of[i] * nk->w * inv_h, g_ji);
           sym_apply(sigma_i, g_ij, s_g_i);
           sym_apply(sigma_j, g_ji, s_g_j);
           const double vi_over_mi = volume_of[i] / mass_of[i];
           const double vj_over_mi = volume_of[j] / mass_of[i];
-          for (int k = 0; k < 3; k++) acc[k] += vi_over_mi * s_g_i[k] - vj_over_mi * s_g_j[k];
+          for (int k = 0; k < DIM; k++) acc[k] += vi_over_mi * s_g_i[k] - vj_over_mi * s_g_j[k];
         }
       } else if (difference_form) {
         // (1/rho_i) V_j (sigma_j - sigma_i) . A_i^{-1} grad_i W_ij
+        double gi[3];
+        if (correction == Correction::CSPM) sym_apply(ainv_i, grad, gi);
+        else for (int k = 0; k < 3; k++) gi[k] = grad[k];
         double dsig[6];
         for (int k = 0; k < 6; k++) dsig[k] = total_stress[j][k] - sigma_i[k];
         double dg[3];
         sym_apply(dsig, gi, dg);
         const double scale = mj * inv_rho_i * inverse_density[j];
-        for (int k = 0; k < 3; k++) acc[k] += scale * dg[k];
+        for (int k = 0; k < DIM; k++) acc[k] += scale * dg[k];
       } else {
         // m_j/(rho_i rho_j) (sigma_i A_i^{-1} + sigma_j A_j^{-1}) grad_i W_ij: the adjoint of the
         // corrected velocity gradient and continuity, so the elastic power balances exactly
         const double *sc_j = stress_correction[j];
         const double scale = mj * inv_rho_i * inverse_density[j];
-        for (int a = 0; a < 3; a++)
-          acc[a] += scale *
-              ((sc_i[3 * a] + sc_j[3 * a]) * grad[0] + (sc_i[3 * a + 1] + sc_j[3 * a + 1]) * grad[1] +
-               (sc_i[3 * a + 2] + sc_j[3 * a + 2]) * grad[2]);
+        for (int a = 0; a < DIM; a++) {
+          double row = (sc_i[3 * a] + sc_j[3 * a]) * grad[0] + (sc_i[3 * a + 1] + sc_j[3 * a + 1]) * grad[1];
+          if (DIM == 3) row += (sc_i[3 * a + 2] + sc_j[3 * a + 2]) * grad[2];
+          acc[a] += scale * row;
+        }
       }
 
       // dissipative and stabilising terms act on the pair gradient G_ij
+      const bool viscous_pair = viscous && dvdx < 0.0;
+      if (!viscous_pair && !with_artstress) continue;
       double T[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
-      bool any_pair_term = false;
-      if (viscous) {
-        if (dvdx < 0.0) {
-          const double phi = h * dvdx / (rsq + eta_sq);
-          const double c_mean = 0.5 * (mat_i.bulk_sound_speed + materials[jtype].bulk_sound_speed);
-          const double rho_mean = 0.5 * (rho_i + rho_j);
-          const double visc = (-visc_alpha * c_mean * phi + visc_beta * phi * phi) / rho_mean;
-          T[XX] -= visc;
-          T[YY] -= visc;
-          T[ZZ] -= visc;
-          any_pair_term = true;
-          if (-phi > phi_max) phi_max = -phi;
-        }
+      if (viscous_pair) {
+        const double rsq = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+        const double phi = h * dvdx / (rsq + eta_sq);
+        const double c_mean = 0.5 * (mat_i.bulk_sound_speed + materials[jtype].bulk_sound_speed);
+        const double rho_mean = 0.5 * (rho_i + rho_j);
+        const double visc = (-visc_alpha * c_mean * phi + visc_beta * phi * phi) / rho_mean;
+        T[XX] -= visc;
+        T[YY] -= visc;
+        T[ZZ] -= visc;
+        if (-phi > phi_max) phi_max = -phi;
       }
       if (with_artstress) {
         const double *art_j = artificial[j];
-        const double fn = artstress_factor(w * inv_w_dx);
+        const double fn = artstress_factor(nk->w * inv_w_dx);
         for (int k = 0; k < 6; k++) T[k] += (art_i[k] + art_j[k]) * fn;
-        any_pair_term = true;
       }
-      if (any_pair_term) {
-        double tg[3];
-        sym_apply(T, gpair, tg);
-        for (int k = 0; k < 3; k++) acc[k] += mj * tg[k];
+      double gpair[3];
+      if (correction == Correction::CSPM) {
+        double gi[3], gj[3];
+        sym_apply(ainv_i, grad, gi);
+        sym_apply(correction_inverse[j], grad, gj);
+        for (int k = 0; k < 3; k++) gpair[k] = 0.5 * (gi[k] + gj[k]);
+      } else {
+        for (int k = 0; k < 3; k++) gpair[k] = grad[k];
       }
+      double tg[3];
+      sym_apply(T, gpair, tg);
+      for (int k = 0; k < DIM; k++) acc[k] += mj * tg[k];
     }
     const double mi = mass_of[i];
-    f[i][0] += mi * acc[0] + contact[0];
-    f[i][1] += mi * acc[1] + contact[1];
-    f[i][2] += mi * acc[2] + contact[2];
+    for (int k = 0; k < DIM; k++) f[i][k] += mi * acc[k] + contact[k];
     if (hourglass_coeff > 0.0) add_hourglass_forces(i, bonded, f[i]);
 
     const double speed = std::sqrt(v[i][0] * v[i][0] + v[i][1] * v[i][1] + v[i][2] * v[i][2]);

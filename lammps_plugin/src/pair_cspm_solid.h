@@ -153,12 +153,14 @@ class PairCSPMSolid : public LAMMPS_NS::Pair {
   double *hourglass_energy_of = nullptr;    // Phi_i (local)
 
   // solid neighbours inside the support of each owned atom, with the kernel evaluated once per
-  // step in pass 1 and reused by pass 2 (positions do not change between the passes)
+  // step in pass 1 and reused by pass 2 (positions do not change between the passes); the
+  // array only grows, kernels_begin/end delimit each atom's entries of this step
   struct NeighbourKernel {
     int j;              // neighbour index (owned or ghost)
     int slot;           // index in the neighbour list of i (bond flags)
     double w;           // W(r_ij)
     double dw_over_r;   // W'(r_ij) / r_ij
+    double r;           // r_ij (bond stretch and contact)
   };
   std::vector<NeighbourKernel> neighbour_kernels;
   std::vector<int> kernels_begin, kernels_end;    // per owned atom
@@ -185,9 +187,10 @@ class PairCSPMSolid : public LAMMPS_NS::Pair {
   void update_damage();
   void grow_work_arrays();
   void reinitialise_density(const double *density);
-  void pass_gradients(const double *density, bool advance);
+  // the passes are specialised on the dimension: in 2D the z components are never touched
+  template <int DIM> void pass_gradients(const double *density, bool advance);
   void prepare_stress();
-  void pass_forces(bool advance);
+  template <int DIM> void pass_forces(bool advance);
   void update_displacements();
   void fit_hourglass_map(int i);
   void add_hourglass_forces(int i, const char *bonded, double *force);
