@@ -48,8 +48,8 @@ inline bool correction_inverse_2d(const double a[6], double eig_floor, double ai
 {
   ainv[ZZ] = 1.0;
   ainv[XZ] = ainv[YZ] = 0.0;
-  double theta, l1, l2;
-  sym2_eigen(a[XX], a[YY], a[XY], theta, l1, l2);
+  double l1, l2;
+  sym2_eigenvalues(a[XX], a[YY], a[XY], l1, l2);
   if (l2 >= eig_floor) {
     const double det = a[XX] * a[YY] - a[XY] * a[XY];
     ainv[XX] = a[YY] / det;
@@ -57,6 +57,9 @@ inline bool correction_inverse_2d(const double a[6], double eig_floor, double ai
     ainv[XY] = -a[XY] / det;
     return false;
   }
+  // the principal axes only where an eigenvalue is floored (surfaces, cracks)
+  double theta;
+  sym2_eigen(a[XX], a[YY], a[XY], theta, l1, l2);
   const double c = std::cos(theta), s = std::sin(theta);
   const double d1 = 1.0 / (l1 > eig_floor ? l1 : eig_floor);
   const double d2 = 1.0 / (l2 > eig_floor ? l2 : eig_floor);

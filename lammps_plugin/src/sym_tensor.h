@@ -104,16 +104,23 @@ inline void sym_from_eigen(const double d[3], const double q[3][3], double s[6])
   }
 }
 
+// eigenvalues lambda1 >= lambda2 of the symmetric 2x2 block [[sxx, sxy], [sxy, syy]]
+inline void sym2_eigenvalues(double sxx, double syy, double sxy, double &lambda1, double &lambda2)
+{
+  const double mean = 0.5 * (sxx + syy);
+  const double radius = std::sqrt(0.25 * (sxx - syy) * (sxx - syy) + sxy * sxy);
+  lambda1 = mean + radius;
+  lambda2 = mean - radius;
+}
+
 // in-plane (xy) eigen-decomposition of a symmetric 2x2 block: returns the angle theta of the
-// first principal axis (tan 2 theta = 2 s_xy/(s_xx - s_yy)) and the two eigenvalues
+// first principal axis (tan 2 theta = 2 s_xy/(s_xx - s_yy)) and the two eigenvalues (the same
+// values as sym2_eigenvalues)
 inline void sym2_eigen(double sxx, double syy, double sxy, double &theta, double &lambda1,
                        double &lambda2)
 {
   theta = 0.5 * std::atan2(2.0 * sxy, sxx - syy);
-  const double mean = 0.5 * (sxx + syy);
-  const double radius = std::sqrt(0.25 * (sxx - syy) * (sxx - syy) + sxy * sxy);
-  lambda1 = mean + radius;    // along (cos theta, sin theta)
-  lambda2 = mean - radius;    // along (-sin theta, cos theta)
+  sym2_eigenvalues(sxx, syy, sxy, lambda1, lambda2);    // along (cos theta, sin theta), (-sin, cos)
 }
 
 }    // namespace icecspm
