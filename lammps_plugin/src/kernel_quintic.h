@@ -16,6 +16,8 @@
 
 #include "math_constants.h"
 
+#include <cmath>
+
 namespace icecspm {
 
 class QuinticKernel {
@@ -74,8 +76,22 @@ class QuinticKernel {
     dw_dr = alpha_ * inv_h_ * (-5.0 * a4 + 30.0 * b4 - 75.0 * c4);
   }
 
+  // W(r_k) and W'(r_k)/r_k for n distances r_k > 0, the per-neighbour form the pair loops use;
+  // the loop has no branch and no call, so compilers vectorise it
+  void values_and_gradient_factors(int n, const double *__restrict r, double *__restrict w,
+                                   double *__restrict dw_over_r) const
+  {
+    for (int k = 0; k < n; k++) {
+      double dw;
+      value_and_derivative(r[k], w[k], dw);
+      dw_over_r[k] = dw / r[k];
+    }
+  }
+
  private:
-  static double positive(double x) { return x > 0.0 ? x : 0.0; }
+  // max(x, 0) exactly (x + |x| = 2x or +0), written so that compilers emit no branch: the
+  // comparison form compiles to jumps around the powers of each shell, mispredicted at random r
+  static double positive(double x) { return 0.5 * (x + std::fabs(x)); }
 
   double h_ = 1.0;
   double inv_h_ = 1.0;

@@ -369,6 +369,7 @@ void PairCSPMSolid::init_style()
     if (!(stiffest > 0.0))
       error->all(FLERR, "{}: damage is on but every solid type is unbreakable", kStyle);
     critical_stretch = stretch_given > 0.0 ? stretch_given : 2.0 * drucker_prager.tensile_strength / stiffest;
+    bond_offset.clear();    // the break lengths of the slots follow critical_stretch: rebuild them
   }
   neighbor->add_request(this, NeighConst::REQ_FULL);
 }
@@ -601,11 +602,16 @@ void PairCSPMSolid::pass_gradients(const double *density, bool advance)
   const int *numneigh = list->numneigh;
   int **firstneigh = list->firstneigh;
   const char *const solid = solid_type.data();
+  // members copied to locals: the stores into the kernel cache could otherwise alias them
+  const QuinticKernel kern = kernel;
+  const Correction corr = correction;
+  double *const mass = mass_of;
+  double *const volume = volume_of;
 
   const int nall = atom->nlocal + atom->nghost;
   for (int i = 0; i < nall; i++) {
-    mass_of[i] = atom_mass(i);
-    volume_of[i] = solid[type[i]] ? mass_of[i] / density[i] : 0.0;
+    mass[i] = atom_mass(i);
+    volume[i] = solid[type[i]] ? mass[i] / density[i] : 0.0;
   }
 
   const int nlocal = atom->nlocal;
@@ -613,8 +619,12 @@ void PairCSPMSolid::pass_gradients(const double *density, bool advance)
   kernels_end.assign(nlocal, 0);
   std::size_t slots = 0;
   for (int ii = 0; ii < inum; ii++) slots += numneigh[ilist[ii]];
-  if (neighbour_kernels.size() < slots) neighbour_kernels.resize(slots);
-  NeighbourKernel *const cache = neighbour_kernels.data();
+  neighbour_kernels.grow(slots);
+  int *const cached_j = neighbour_kernels.j.data();
+  int *const cached_slot = neighbour_kernels.slot.data();
+  double *const cached_r = neighbour_kernels.r.data();
+  double *const cached_w = neighbour_kernels.w.data();
+  double *const cached_dw_over_r = neighbour_kernels.dw_over_r.data();
   int cached = 0;
   const bool with_hourglass = hourglass_coeff > 0.0;
   hourglass_begin.assign(nlocal, 0);
@@ -637,63 +647,71 @@ void PairCSPMSolid::pass_gradients(const double *density, bool advance)
     const int jnum = numneigh[i];
     const char *bonded = bond_slots(i);
     QuadraticFit fit(DIM);
+    // the solid neighbours inside the support, then the kernel over all of them at once
     for (int jj = 0; jj < jnum; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
       if (!solid[type[j]]) continue;
       const double *xj = x0 + 3 * j;
+      double rsq = (xi[0] - xj[0]) * (xi[0] - xj[0]) + (xi[1] - xj[1]) * (xi[1] - xj[1]);
+      if (DIM == 3) rsq += (xi[2] - xj[2]) * (xi[2] - xj[2]);
+      if (rsq >= support_sq || rsq == 0.0) continue;
+      cached_j[cached] = j;
+      cached_slot[cached] = jj;
+      cached_r[cached] = std::sqrt(rsq);
+      cached++;
+    }
+    const int first = kernels_begin[i];
+    kern.values_and_gradient_factors(cached - first, cached_r + first, cached_w + first,
+                                     cached_dw_over_r + first);
+    for (int e = first; e < cached; e++) {
+      if (bonded && !bonded[cached_slot[e]]) continue;
+      const int j = cached_j[e];
+      const double *xj = x0 + 3 * j;
       double d[3] = {xi[0] - xj[0], xi[1] - xj[1], 0.0};
       if (DIM == 3) d[2] = xi[2] - xj[2];
-      double rsq = d[0] * d[0] + d[1] * d[1];
-      if (DIM == 3) rsq += d[2] * d[2];
-      if (rsq >= support_sq || rsq == 0.0) continue;
-      const double r = std::sqrt(rsq);
-      double w, dw;
-      kernel.value_and_derivative(r, w, dw);
-      const double dw_over_r = dw / r;
-      cache[cached++] = {j, jj, w, dw_over_r, r};
-      if (bonded && !bonded[jj]) continue;
+      const double w = cached_w[e];
+      const double dw_over_r = cached_dw_over_r[e];
       const double *vj = vest0 + 3 * j;
       double dv[3] = {vj[0] - vi[0], vj[1] - vi[1], 0.0};
       if (DIM == 3) dv[2] = vj[2] - vi[2];
-      if (correction == Correction::CSPM2) {
+      if (corr == Correction::CSPM2) {
         const double p[3] = {-d[0] * inv_h, -d[1] * inv_h, -d[2] * inv_h};
-        fit.add(p, volume_of[j] * w);
+        fit.add(p, volume[j] * w);
       } else {
-        const double vfac = volume_of[j] * dw_over_r;    // V_j W'/r ; grad_i W_ij = (W'/r) d
+        const double vfac = volume[j] * dw_over_r;    // V_j W'/r ; grad_i W_ij = (W'/r) d
         correction_add<DIM>(A, vfac, d);
         for (int a = 0; a < DIM; a++)
           for (int b = 0; b < DIM; b++) B[a][b] += vfac * dv[a] * d[b];
       }
       if (with_xsph) {
-        const double xw = 2.0 * mass_of[j] / (rho_i + density[j]) * w;
-        for (int k = 0; k < DIM; k++) xs[k] += xw * dv[k];
+        const double xw = 2.0 * mass[j] / (rho_i + density[j]) * w;
+        for (int a = 0; a < DIM; a++) xs[a] += xw * dv[a];
       }
     }
     kernels_end[i] = cached;
     double *ainv = correction_inverse[i];
     double L[3][3] = {{0.0}};
-    if (correction == Correction::CSPM2) {
+    if (corr == Correction::CSPM2) {
       // second pass over the cached neighbours with the fitted gradient rows
       set_identity(ainv);
       double *rows = quadratic_rows[i];
       fit.rows(rows);
-      const NeighbourKernel *last = cache + kernels_end[i];
-      for (const NeighbourKernel *nk = cache + kernels_begin[i]; nk != last; ++nk) {
-        const int j = nk->j;
-        if (bonded && !bonded[nk->slot]) continue;
+      for (int e = kernels_begin[i]; e < kernels_end[i]; e++) {
+        const int j = cached_j[e];
+        if (bonded && !bonded[cached_slot[e]]) continue;
         const double *xj = x0 + 3 * j;
         const double *vj = vest0 + 3 * j;
         const double p[3] = {(xj[0] - xi[0]) * inv_h, (xj[1] - xi[1]) * inv_h,
                              DIM == 3 ? (xj[2] - xi[2]) * inv_h : 0.0};
         double g[3];
-        quadratic_weight(rows, DIM, p, volume_of[j] * nk->w * inv_h, g);
+        quadratic_weight(rows, DIM, p, volume[j] * cached_w[e] * inv_h, g);
         double dv[3] = {vj[0] - vi[0], vj[1] - vi[1], 0.0};
         if (DIM == 3) dv[2] = vj[2] - vi[2];
         for (int a = 0; a < DIM; a++)
           for (int b = 0; b < DIM; b++) L[a][b] += dv[a] * g[b];
       }
     } else {
-      if (correction == Correction::CSPM) {
+      if (corr == Correction::CSPM) {
         if (DIM == 2) correction_inverse_2d(A, eig_floor, ainv);
         else correction_inverse_3d(A, eig_floor, ainv);
       } else {
@@ -795,7 +813,17 @@ void PairCSPMSolid::pass_forces(bool advance)
   const double contact_area = DIM == 2 ? 1.0 : particle_spacing;    // dx^(d-2)
   const double broken_damage = 1.0 - 1.0e-6;
   const bool with_friction = contact_friction > 0.0;
-  const NeighbourKernel *const cache = neighbour_kernels.data();
+  const int *const cached_j = neighbour_kernels.j.data();
+  const int *const cached_slot = neighbour_kernels.slot.data();
+  const double *const cached_r = neighbour_kernels.r.data();
+  const double *const cached_w = neighbour_kernels.w.data();
+  const double *const cached_dw_over_r = neighbour_kernels.dw_over_r.data();
+  // members copied to locals: the stores into the bond flags could otherwise alias them
+  const Correction corr = correction;
+  const double *const mass = mass_of;
+  const double *const inv_rho = inverse_density;
+  double **const sc = stress_correction;
+  double **const ainv = correction_inverse;
 
   dt_stable_local = 1.0e300;
   for (int ii = 0; ii < inum; ii++) {
@@ -803,27 +831,30 @@ void PairCSPMSolid::pass_forces(bool advance)
     const int itype = type[i];
     if (!solid_type[itype]) continue;
     const ElasticMaterial &mat_i = materials[itype];
-    const double *ainv_i = correction_inverse[i];
+    const double *ainv_i = ainv[i];
     const double *sigma_i = total_stress[i];
-    const double *sc_i = stress_correction[i];
+    const double *sc_i = sc[i];
     const double *art_i = artificial[i];
     const double *xi = x0 + 3 * i;
     const double *vi = vest0 + 3 * i;
     const double rho_i = rho[i];
-    const double inv_rho_i = inverse_density[i];
+    const double inv_rho_i = inv_rho[i];
     double acc[3] = {0.0, 0.0, 0.0};
     double contact[3] = {0.0, 0.0, 0.0};
     double phi_max = 0.0;
     char *bonded = damage_on ? bond_flag.data() + bond_offset[i] : nullptr;
-    const NeighbourKernel *last = cache + kernels_end[i];
-    for (const NeighbourKernel *nk = cache + kernels_begin[i]; nk != last; ++nk) {
-      const int j = nk->j;
+    const double *break_length = damage_on ? bond_break_length.data() + bond_offset[i] : nullptr;
+    const bool i_broken = damage_on && damage[i] >= broken_damage;
+    const bool i_breakable = !unbreakable_type[itype];
+    const int last = kernels_end[i];
+    for (int e = kernels_begin[i]; e < last; e++) {
+      const int j = cached_j[e];
       const int jtype = type[j];
       const double *xj = x0 + 3 * j;
       const double *vj = vest0 + 3 * j;
       double d[3] = {xi[0] - xj[0], xi[1] - xj[1], 0.0};
       if (DIM == 3) d[2] = xi[2] - xj[2];
-      const double fac = nk->dw_over_r;
+      const double fac = cached_dw_over_r[e];
       const double grad[3] = {fac * d[0], fac * d[1], fac * d[2]};
       double dvdx = (vi[0] - vj[0]) * d[0] + (vi[1] - vj[1]) * d[1];
       if (DIM == 3) dvdx += (vi[2] - vj[2]) * d[2];
@@ -832,17 +863,18 @@ void PairCSPMSolid::pass_forces(bool advance)
         // a bond breaks for good once either end is fully damaged or it is stretched beyond
         // the tensile failure strain (symmetric in i and j, so both owners decide alike
         // without communication)
-        const int jj = nk->slot;
-        const double r = nk->r;
-        if (bonded[jj] && advance &&
-            (std::fmax(damage[i], damage[j]) >= broken_damage ||
-             (!unbreakable_type[itype] && !unbreakable_type[jtype] &&
-              r > (1.0 + critical_stretch) * bond_length[bond_offset[i] + jj])) &&
+        const int jj = cached_slot[e];
+        const double r = cached_r[e];
+        bool intact = bonded[jj] != 0;
+        if (intact && advance &&
+            ((r > break_length[jj] && i_breakable && !unbreakable_type[jtype]) || i_broken ||
+             damage[j] >= broken_damage) &&
             (bond_break == BondBreak::ANY || dvdx > 0.0)) {
           bonded[jj] = 0;
+          intact = false;
           fix->remove_partner(i, tag[j]);
         }
-        if (!bonded[jj]) {
+        if (!intact) {
           // broken or never bonded: repulsive contact only (push, never pull), plus viscosity
           // while in contact
           if (r < contact_range) {
@@ -853,7 +885,7 @@ void PairCSPMSolid::pass_forces(bool advance)
             // never pulling: an inelastic contact that does not bounce
             double normal_force = stiffness * (contact_range - r);
             if (contact_damping > 0.0) {
-              const double reduced_mass = mass_of[i] * mass_of[j] / (mass_of[i] + mass_of[j]);
+              const double reduced_mass = mass[i] * mass[j] / (mass[i] + mass[j]);
               const double dashpot = 2.0 * contact_damping * std::sqrt(stiffness * reduced_mass);
               normal_force = std::fmax(0.0, normal_force - dashpot * dvdx * inv_r);
             }
@@ -868,7 +900,7 @@ void PairCSPMSolid::pass_forces(bool advance)
               const double slip_speed =
                   std::sqrt(slip[0] * slip[0] + slip[1] * slip[1] + slip[2] * slip[2]);
               if (slip_speed > 0.0) {
-                const double reduced_mass = mass_of[i] * mass_of[j] / (mass_of[i] + mass_of[j]);
+                const double reduced_mass = mass[i] * mass[j] / (mass[i] + mass[j]);
                 const double stick = 0.5 * reduced_mass / update->dt * slip_speed;
                 const double tangential = std::fmin(contact_friction * normal_force, stick) / slip_speed;
                 for (int k = 0; k < DIM; k++) contact[k] -= tangential * slip[k];
@@ -882,21 +914,21 @@ void PairCSPMSolid::pass_forces(bool advance)
             const double phi = h * dvdx / (rsq + eta_sq);
             const double c_mean = 0.5 * (mat_i.bulk_sound_speed + materials[jtype].bulk_sound_speed);
             const double visc = (-visc_alpha * c_mean * phi + visc_beta * phi * phi) / (0.5 * (rho_i + rho[j]));
-            const double mj = mass_of[j];
+            const double mj = mass[j];
             for (int k = 0; k < DIM; k++) acc[k] -= mj * visc * grad[k];
             if (-phi > phi_max) phi_max = -phi;
           }
           continue;
         }
       }
-      const double mj = mass_of[j];
+      const double mj = mass[j];
       const double rho_j = rho[j];
-      if (correction == Correction::CSPM2) {
+      if (corr == Correction::CSPM2) {
         // g_ij with the rows of i, g_ji with the rows of j (p_ji = -p_ij)
         const double p_ij[3] = {-d[0] * inv_h, -d[1] * inv_h, -d[2] * inv_h};
         const double p_ji[3] = {d[0] * inv_h, d[1] * inv_h, d[2] * inv_h};
         double g_ij[3], g_ji[3];
-        quadratic_weight(quadratic_rows[i], DIM, p_ij, volume_of[j] * nk->w * inv_h, g_ij);
+        quadratic_weight(quadratic_rows[i], DIM, p_ij, volume_of[j] * cached_w[e] * inv_h, g_ij);
         const double *sigma_j = total_stress[j];
         double s_g_i[3], s_g_j[3];
         if (difference_form) {
@@ -906,29 +938,29 @@ void PairCSPMSolid::pass_forces(bool advance)
           for (int k = 0; k < DIM; k++) acc[k] += inv_rho_i * s_g_i[k];
         } else {
           // (1/m_i) [V_i sigma_i g_ij - V_j sigma_j g_ji]: the adjoint of L_i
-          quadratic_weight(quadratic_rows[j], DIM, p_ji, volume_of[i] * nk->w * inv_h, g_ji);
+          quadratic_weight(quadratic_rows[j], DIM, p_ji, volume_of[i] * cached_w[e] * inv_h, g_ji);
           sym_apply(sigma_i, g_ij, s_g_i);
           sym_apply(sigma_j, g_ji, s_g_j);
-          const double vi_over_mi = volume_of[i] / mass_of[i];
-          const double vj_over_mi = volume_of[j] / mass_of[i];
+          const double vi_over_mi = volume_of[i] / mass[i];
+          const double vj_over_mi = volume_of[j] / mass[i];
           for (int k = 0; k < DIM; k++) acc[k] += vi_over_mi * s_g_i[k] - vj_over_mi * s_g_j[k];
         }
       } else if (difference_form) {
         // (1/rho_i) V_j (sigma_j - sigma_i) . A_i^{-1} grad_i W_ij
         double gi[3];
-        if (correction == Correction::CSPM) sym_apply(ainv_i, grad, gi);
+        if (corr == Correction::CSPM) sym_apply(ainv_i, grad, gi);
         else for (int k = 0; k < 3; k++) gi[k] = grad[k];
         double dsig[6];
         for (int k = 0; k < 6; k++) dsig[k] = total_stress[j][k] - sigma_i[k];
         double dg[3];
         sym_apply(dsig, gi, dg);
-        const double scale = mj * inv_rho_i * inverse_density[j];
+        const double scale = mj * inv_rho_i * inv_rho[j];
         for (int k = 0; k < DIM; k++) acc[k] += scale * dg[k];
       } else {
         // m_j/(rho_i rho_j) (sigma_i A_i^{-1} + sigma_j A_j^{-1}) grad_i W_ij: the adjoint of the
         // corrected velocity gradient and continuity, so the elastic power balances exactly
-        const double *sc_j = stress_correction[j];
-        const double scale = mj * inv_rho_i * inverse_density[j];
+        const double *sc_j = sc[j];
+        const double scale = mj * inv_rho_i * inv_rho[j];
         for (int a = 0; a < DIM; a++) {
           double row = (sc_i[3 * a] + sc_j[3 * a]) * grad[0] + (sc_i[3 * a + 1] + sc_j[3 * a + 1]) * grad[1];
           if (DIM == 3) row += (sc_i[3 * a + 2] + sc_j[3 * a + 2]) * grad[2];
@@ -953,14 +985,14 @@ void PairCSPMSolid::pass_forces(bool advance)
       }
       if (with_artstress) {
         const double *art_j = artificial[j];
-        const double fn = artstress_factor(nk->w * inv_w_dx);
+        const double fn = artstress_factor(cached_w[e] * inv_w_dx);
         for (int k = 0; k < 6; k++) T[k] += (art_i[k] + art_j[k]) * fn;
       }
       double gpair[3];
-      if (correction == Correction::CSPM) {
+      if (corr == Correction::CSPM) {
         double gi[3], gj[3];
         sym_apply(ainv_i, grad, gi);
-        sym_apply(correction_inverse[j], grad, gj);
+        sym_apply(ainv[j], grad, gj);
         for (int k = 0; k < 3; k++) gpair[k] = 0.5 * (gi[k] + gj[k]);
       } else {
         for (int k = 0; k < 3; k++) gpair[k] = grad[k];
@@ -969,7 +1001,7 @@ void PairCSPMSolid::pass_forces(bool advance)
       sym_apply(T, gpair, tg);
       for (int k = 0; k < DIM; k++) acc[k] += mj * tg[k];
     }
-    const double mi = mass_of[i];
+    const double mi = mass[i];
     for (int k = 0; k < DIM; k++) f[i][k] += mi * acc[k] + contact[k];
     if (hourglass_coeff > 0.0) add_hourglass_forces(i, bonded, f[i]);
 
@@ -1147,18 +1179,18 @@ void PairCSPMSolid::rebuild_bond_flags()
   }
   bond_offset[nlocal] = total;
   bond_flag.assign(total, 0);
-  bond_length.assign(total, 0.0);
+  bond_break_length.assign(total, 0.0);
   for (int i = 0; i < nlocal; i++) {
     if (!solid_type[type[i]]) continue;
     const int *jlist = list->firstneigh[i];
     const int jnum = list->numneigh[i];
     char *slots = bond_flag.data() + bond_offset[i];
-    double *lengths = bond_length.data() + bond_offset[i];
+    double *break_length = bond_break_length.data() + bond_offset[i];
     for (int jj = 0; jj < jnum; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
       const int k = fix->find_partner(i, tag[j]);
       slots[jj] = k >= 0 ? 1 : 0;
-      lengths[jj] = k >= 0 ? fix->bond_length(i, k) : 0.0;
+      break_length[jj] = k >= 0 ? (1.0 + critical_stretch) * fix->bond_length(i, k) : 0.0;
     }
   }
 }

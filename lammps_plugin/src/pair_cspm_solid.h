@@ -123,7 +123,9 @@ class PairCSPMSolid : public LAMMPS_NS::Pair {
   // whenever the neighbour list is rebuilt
   std::vector<char> bond_flag;
   std::vector<int> bond_offset;    // per owned atom, start of its slots in bond_flag
-  std::vector<double> bond_length;  // initial length r0 of the bond in each intact slot
+  // length at which the bond of each intact slot breaks, (1 + critical_stretch) r0 (r0 its
+  // initial length); set with the flags, as critical_stretch only changes in init_style
+  std::vector<double> bond_break_length;
   double critical_stretch = 0.0;    // bond breaks when r/r0 - 1 exceeds it
   double stretch_given = 0.0;       // from the stretch keyword (0: default sigma_t/E)
   double *fragment_label = nullptr;
@@ -153,16 +155,26 @@ class PairCSPMSolid : public LAMMPS_NS::Pair {
   double *hourglass_energy_of = nullptr;    // Phi_i (local)
 
   // solid neighbours inside the support of each owned atom, with the kernel evaluated once per
-  // step in pass 1 and reused by pass 2 (positions do not change between the passes); the
-  // array only grows, kernels_begin/end delimit each atom's entries of this step
-  struct NeighbourKernel {
-    int j;              // neighbour index (owned or ghost)
-    int slot;           // index in the neighbour list of i (bond flags)
-    double w;           // W(r_ij)
-    double dw_over_r;   // W'(r_ij) / r_ij
-    double r;           // r_ij (bond stretch and contact)
+  // step in pass 1 and reused by pass 2 (positions do not change between the passes); one
+  // array per quantity (the kernel is evaluated over a contiguous run of r), they only grow,
+  // kernels_begin/end delimit each atom's entries of this step
+  struct NeighbourKernels {
+    std::vector<int> j;                // neighbour index (owned or ghost)
+    std::vector<int> slot;             // index in the neighbour list of i (bond flags)
+    std::vector<double> r;             // r_ij
+    std::vector<double> w;             // W(r_ij)
+    std::vector<double> dw_over_r;     // W'(r_ij) / r_ij
+    void grow(std::size_t n)
+    {
+      if (j.size() >= n) return;
+      j.resize(n);
+      slot.resize(n);
+      r.resize(n);
+      w.resize(n);
+      dw_over_r.resize(n);
+    }
   };
-  std::vector<NeighbourKernel> neighbour_kernels;
+  NeighbourKernels neighbour_kernels;
   std::vector<int> kernels_begin, kernels_end;    // per owned atom
 
   // reference neighbours of each owned atom for the hourglass control: |X_ij| < support, solid,
