@@ -465,8 +465,11 @@ void PairCSPMSolid::compute(int eflag, int vflag)
   }
 
   const bool plane = domain->dimension == 2;
-  if (plane) pass_gradients<2>(density_for_volume, advance);
-  else pass_gradients<3>(density_for_volume, advance);
+  const bool quadratic = correction == Correction::CSPM2;
+  if (plane && quadratic) pass_gradients<2, true>(density_for_volume, advance);
+  else if (plane) pass_gradients<2, false>(density_for_volume, advance);
+  else if (quadratic) pass_gradients<3, true>(density_for_volume, advance);
+  else pass_gradients<3, false>(density_for_volume, advance);
   if (advance && damage_on) update_damage();
 
   comm_mode = CommMode::STATE;
@@ -583,8 +586,9 @@ void PairCSPMSolid::reinitialise_density(const double *density)
    pass 1: correction matrix, corrected velocity gradient, rates, XSPH; optionally advance
 ------------------------------------------------------------------------------------------------ */
 
-// DIM = 2: the z components of positions and velocities are not read (a 2D run keeps them 0)
-template <int DIM>
+// DIM = 2: the z components of positions and velocities are not read (a 2D run keeps them 0);
+// SECOND_ORDER: correction cspm2 (else cspm or none: the first-order loop carries no fit)
+template <int DIM, bool SECOND_ORDER>
 void PairCSPMSolid::pass_gradients(const double *density, bool advance)
 {
   const double *const x0 = atom->x[0];    // LAMMPS per-atom arrays are contiguous, 3 per atom
@@ -604,7 +608,6 @@ void PairCSPMSolid::pass_gradients(const double *density, bool advance)
   const char *const solid = solid_type.data();
   // members copied to locals: the stores into the kernel cache could otherwise alias them
   const QuinticKernel kern = kernel;
-  const Correction corr = correction;
   double *const mass = mass_of;
   double *const volume = volume_of;
 
@@ -674,7 +677,7 @@ void PairCSPMSolid::pass_gradients(const double *density, bool advance)
       const double *vj = vest0 + 3 * j;
       double dv[3] = {vj[0] - vi[0], vj[1] - vi[1], 0.0};
       if (DIM == 3) dv[2] = vj[2] - vi[2];
-      if (corr == Correction::CSPM2) {
+      if (SECOND_ORDER) {
         const double p[3] = {-d[0] * inv_h, -d[1] * inv_h, -d[2] * inv_h};
         fit.add(p, volume[j] * w);
       } else {
@@ -691,7 +694,7 @@ void PairCSPMSolid::pass_gradients(const double *density, bool advance)
     kernels_end[i] = cached;
     double *ainv = correction_inverse[i];
     double L[3][3] = {{0.0}};
-    if (corr == Correction::CSPM2) {
+    if (SECOND_ORDER) {
       // second pass over the cached neighbours with the fitted gradient rows
       set_identity(ainv);
       double *rows = quadratic_rows[i];
@@ -711,7 +714,7 @@ void PairCSPMSolid::pass_gradients(const double *density, bool advance)
           for (int b = 0; b < DIM; b++) L[a][b] += dv[a] * g[b];
       }
     } else {
-      if (corr == Correction::CSPM) {
+      if (correction == Correction::CSPM) {
         if (DIM == 2) correction_inverse_2d(A, eig_floor, ainv);
         else correction_inverse_3d(A, eig_floor, ainv);
       } else {

@@ -199,8 +199,9 @@ class PairCSPMSolid : public LAMMPS_NS::Pair {
   void update_damage();
   void grow_work_arrays();
   void reinitialise_density(const double *density);
-  // the passes are specialised on the dimension: in 2D the z components are never touched
-  template <int DIM> void pass_gradients(const double *density, bool advance);
+  // the passes are specialised on the dimension (in 2D the z components are never touched) and
+  // pass 1 on the order of the correction
+  template <int DIM, bool SECOND_ORDER> void pass_gradients(const double *density, bool advance);
   void prepare_stress();
   template <int DIM> void pass_forces(bool advance);
   void update_displacements();
