@@ -20,16 +20,26 @@
 
 namespace icecspm {
 
-// accumulate -V W'/r x x^T into A (6 components)
+// accumulate -V W'/r x x^T into A (6 components); DIM = 2 touches only xx, yy and xy (the
+// plane problem, dx[2] = 0)
+template <int DIM>
 inline void correction_add(double a[6], double volume_dw_over_r, const double dx[3])
 {
+  static_assert(DIM == 2 || DIM == 3, "correction_add: dimension 2 or 3");
   const double c = -volume_dw_over_r;
   a[XX] += c * dx[0] * dx[0];
   a[YY] += c * dx[1] * dx[1];
-  a[ZZ] += c * dx[2] * dx[2];
   a[XY] += c * dx[0] * dx[1];
-  a[XZ] += c * dx[0] * dx[2];
-  a[YZ] += c * dx[1] * dx[2];
+  if (DIM == 3) {
+    a[ZZ] += c * dx[2] * dx[2];
+    a[XZ] += c * dx[0] * dx[2];
+    a[YZ] += c * dx[1] * dx[2];
+  }
+}
+
+inline void correction_add(double a[6], double volume_dw_over_r, const double dx[3])
+{
+  correction_add<3>(a, volume_dw_over_r, dx);
 }
 
 // Regularised inverse of the 2D correction matrix (xx, yy, xy used; zz/xz/yz of the result set
@@ -38,8 +48,8 @@ inline bool correction_inverse_2d(const double a[6], double eig_floor, double ai
 {
   ainv[ZZ] = 1.0;
   ainv[XZ] = ainv[YZ] = 0.0;
-  double theta, l1, l2;
-  sym2_eigen(a[XX], a[YY], a[XY], theta, l1, l2);
+  double l1, l2;
+  sym2_eigenvalues(a[XX], a[YY], a[XY], l1, l2);
   if (l2 >= eig_floor) {
     const double det = a[XX] * a[YY] - a[XY] * a[XY];
     ainv[XX] = a[YY] / det;
@@ -47,6 +57,9 @@ inline bool correction_inverse_2d(const double a[6], double eig_floor, double ai
     ainv[XY] = -a[XY] / det;
     return false;
   }
+  // the principal axes only where an eigenvalue is floored (surfaces, cracks)
+  double theta;
+  sym2_eigen(a[XX], a[YY], a[XY], theta, l1, l2);
   const double c = std::cos(theta), s = std::sin(theta);
   const double d1 = 1.0 / (l1 > eig_floor ? l1 : eig_floor);
   const double d2 = 1.0 / (l2 > eig_floor ? l2 : eig_floor);
