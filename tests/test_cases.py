@@ -138,7 +138,8 @@ def test_plate_geometry_and_velocity(tmp_path):
     assert np.allclose(ps.v[tip, 1], vtip)
     text = case.render_deck(tmp_path).read_text()
     assert "fix solid free cspm/solid" in text and "group clamp type 2" in text
-    assert "viscosity 1.0 1.0 artstress 0.3 4.0 principal xsph 0.5" in text
+    assert "viscosity 1.0 1.0 artstress 0.0 4.0 principal xsph 0.5 correction cspm2" in text
+    assert "hourglass 1.0 quadratic" in text
     assert case.reference_period == pytest.approx(0.2540, abs=1e-4)
 
 
