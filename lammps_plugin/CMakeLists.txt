@@ -103,8 +103,11 @@ target_compile_definitions(icecspmplugin PRIVATE
   ICECSPM_LAMMPS_VERSION="${ICECSPM_LAMMPS_VERSION}"
   ICECSPM_LAMMPS_VERSION_NUM=${ICECSPM_LAMMPS_VERSION_NUM})
 # -O3 for every build type except Debug (CMake's Release default is -O3 already).
+# -fno-math-errno: the code never reads errno, and without it sqrt cannot be vectorised
+# (glibc must set errno for a negative argument); it changes no computed value.
 target_compile_options(icecspmplugin PRIVATE
   $<$<NOT:$<CONFIG:Debug>>:-O3>
+  -fno-math-errno
   -Wall -Wextra
   $<$<BOOL:${ICECSPM_WERROR}>:-Werror>)
 if(NOT ICECSPM_PORTABLE)
