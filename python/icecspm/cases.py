@@ -195,7 +195,7 @@ class SolidCase(CaseBase):
                       choices=("symmetric", "difference"))
     hourglass: float = param(0.0, SRC_STYLE + ": hourglass control off (C = 1 removes the "
                              "odd-even mode, largest bond stretch in uniaxial tension 1.99 -> "
-                             "1.03 x nominal, but costs 2.5-7x the CPU time; "
+                             "1.03 x nominal, but costs about 7x the CPU time with cspm2, docs/performance.md; "
                              "docs/pair_cspm_solid.rst)", lo=0.0, hi=1.0)
     hourglass_fit: str = param("quadratic", SRC_STYLE + ": the quadratic fit leaves bending "
                                "alone (the linear fit also penalises curvature)",

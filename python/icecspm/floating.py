@@ -763,7 +763,7 @@ class FlexuralPulse(FloatingSheet):
     sheet_length: float = param(40.0, "numerical choice: the free sheet spans ~1 wavelength "
                                 "of the pulse's dominant flexural wave", lo=0.0, lo_open=True)
     correction: str = param("cspm", "numerical choice: first order suffices for the energy "
-                            "balance and is 2.3x cheaper", choices=("cspm", "cspm2", "none"))
+                            "balance and is 2.1x cheaper in 2D (docs/performance.md)", choices=("cspm", "cspm2", "none"))
     zone: str = param("yes", "case variant: with or without the absorbing zone",
                       choices=("yes", "no"))
     damping_zone: float = param(10.0, SRC_TABLE1 + ": damping_zone_m", lo=0.0, lo_open=True)
