@@ -1437,9 +1437,23 @@ void PairCSPMSolid::read_restart(FILE *fp)
   }
 }
 
+// Per-atom work arrays plus the per-neighbour caches (kernel values, bond flags and break
+// lengths, hourglass reference pairs), counted at their allocated capacity.
 double PairCSPMSolid::memory_usage()
 {
-  return static_cast<double>(nmax_alloc) * (4 * 6 + 9 + 5 + 3 + kHourglassMapValues + 2) * sizeof(double);
+  double bytes = static_cast<double>(nmax_alloc) *
+      (4 * 6 + 9 + 5 + 3 + kHourglassMapValues + 2) * sizeof(double);
+  const NeighbourKernels &nk = neighbour_kernels;
+  bytes += static_cast<double>(nk.j.capacity() + nk.slot.capacity()) * sizeof(int) +
+      static_cast<double>(nk.r.capacity() + nk.w.capacity() + nk.dw_over_r.capacity()) *
+          sizeof(double);
+  bytes += static_cast<double>(kernels_begin.capacity() + kernels_end.capacity() +
+                               bond_offset.capacity() + hourglass_begin.capacity() +
+                               hourglass_end.capacity()) * sizeof(int);
+  bytes += static_cast<double>(bond_flag.capacity()) * sizeof(char) +
+      static_cast<double>(bond_break_length.capacity()) * sizeof(double) +
+      static_cast<double>(hourglass_pairs.capacity()) * sizeof(HourglassPair);
+  return bytes;
 }
 
 }    // namespace icecspm
