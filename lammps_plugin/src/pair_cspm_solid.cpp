@@ -369,7 +369,6 @@ void PairCSPMSolid::init_style()
     if (!(stiffest > 0.0))
       error->all(FLERR, "{}: damage is on but every solid type is unbreakable", kStyle);
     critical_stretch = stretch_given > 0.0 ? stretch_given : 2.0 * drucker_prager.tensile_strength / stiffest;
-    bond_offset.clear();    // the break lengths of the slots follow critical_stretch: rebuild them
   }
   neighbor->add_request(this, NeighConst::REQ_FULL);
 }
@@ -816,6 +815,8 @@ void PairCSPMSolid::pass_forces(bool advance)
   const double contact_area = DIM == 2 ? 1.0 : particle_spacing;    // dx^(d-2)
   const double broken_damage = 1.0 - 1.0e-6;
   const bool with_friction = contact_friction > 0.0;
+  const bool with_reduced_mass = with_friction || contact_damping > 0.0;
+  const double break_factor = 1.0 + critical_stretch;    // a bond breaks beyond this x r0
   const int *const cached_j = neighbour_kernels.j.data();
   const int *const cached_slot = neighbour_kernels.slot.data();
   const double *const cached_r = neighbour_kernels.r.data();
@@ -846,7 +847,7 @@ void PairCSPMSolid::pass_forces(bool advance)
     double contact[3] = {0.0, 0.0, 0.0};
     double phi_max = 0.0;
     char *bonded = damage_on ? bond_flag.data() + bond_offset[i] : nullptr;
-    const double *break_length = damage_on ? bond_break_length.data() + bond_offset[i] : nullptr;
+    const double *r0 = damage_on ? bond_length.data() + bond_offset[i] : nullptr;
     const bool i_broken = damage_on && damage[i] >= broken_damage;
     const bool i_breakable = !unbreakable_type[itype];
     const int last = kernels_end[i];
@@ -870,7 +871,7 @@ void PairCSPMSolid::pass_forces(bool advance)
         const double r = cached_r[e];
         bool intact = bonded[jj] != 0;
         if (intact && advance &&
-            ((r > break_length[jj] && i_breakable && !unbreakable_type[jtype]) || i_broken ||
+            ((r > break_factor * r0[jj] && i_breakable && !unbreakable_type[jtype]) || i_broken ||
              damage[j] >= broken_damage) &&
             (bond_break == BondBreak::ANY || dvdx > 0.0)) {
           bonded[jj] = 0;
@@ -884,11 +885,12 @@ void PairCSPMSolid::pass_forces(bool advance)
             const double stiffness = contact_scale * contact_area * 0.5 *
                 (mat_i.youngs_modulus + materials[jtype].youngs_modulus);
             const double inv_r = 1.0 / r;
+            const double reduced_mass =
+                with_reduced_mass ? mass[i] * mass[j] / (mass[i] + mass[j]) : 0.0;
             // spring + normal dashpot at the damping ratio zeta of the pair's reduced mass,
             // never pulling: an inelastic contact that does not bounce
             double normal_force = stiffness * (contact_range - r);
             if (contact_damping > 0.0) {
-              const double reduced_mass = mass[i] * mass[j] / (mass[i] + mass[j]);
               const double dashpot = 2.0 * contact_damping * std::sqrt(stiffness * reduced_mass);
               normal_force = std::fmax(0.0, normal_force - dashpot * dvdx * inv_r);
             }
@@ -903,7 +905,6 @@ void PairCSPMSolid::pass_forces(bool advance)
               const double slip_speed =
                   std::sqrt(slip[0] * slip[0] + slip[1] * slip[1] + slip[2] * slip[2]);
               if (slip_speed > 0.0) {
-                const double reduced_mass = mass[i] * mass[j] / (mass[i] + mass[j]);
                 const double stick = 0.5 * reduced_mass / update->dt * slip_speed;
                 const double tangential = std::fmin(contact_friction * normal_force, stick) / slip_speed;
                 for (int k = 0; k < DIM; k++) contact[k] -= tangential * slip[k];
@@ -1182,18 +1183,18 @@ void PairCSPMSolid::rebuild_bond_flags()
   }
   bond_offset[nlocal] = total;
   bond_flag.assign(total, 0);
-  bond_break_length.assign(total, 0.0);
+  bond_length.assign(total, 0.0);
   for (int i = 0; i < nlocal; i++) {
     if (!solid_type[type[i]]) continue;
     const int *jlist = list->firstneigh[i];
     const int jnum = list->numneigh[i];
     char *slots = bond_flag.data() + bond_offset[i];
-    double *break_length = bond_break_length.data() + bond_offset[i];
+    double *lengths = bond_length.data() + bond_offset[i];
     for (int jj = 0; jj < jnum; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
       const int k = fix->find_partner(i, tag[j]);
       slots[jj] = k >= 0 ? 1 : 0;
-      break_length[jj] = k >= 0 ? (1.0 + critical_stretch) * fix->bond_length(i, k) : 0.0;
+      lengths[jj] = k >= 0 ? fix->bond_length(i, k) : 0.0;
     }
   }
 }
@@ -1451,7 +1452,7 @@ double PairCSPMSolid::memory_usage()
                                bond_offset.capacity() + hourglass_begin.capacity() +
                                hourglass_end.capacity()) * sizeof(int);
   bytes += static_cast<double>(bond_flag.capacity()) * sizeof(char) +
-      static_cast<double>(bond_break_length.capacity()) * sizeof(double) +
+      static_cast<double>(bond_length.capacity()) * sizeof(double) +
       static_cast<double>(hourglass_pairs.capacity()) * sizeof(HourglassPair);
   return bytes;
 }

@@ -123,9 +123,7 @@ class PairCSPMSolid : public LAMMPS_NS::Pair {
   // whenever the neighbour list is rebuilt
   std::vector<char> bond_flag;
   std::vector<int> bond_offset;    // per owned atom, start of its slots in bond_flag
-  // length at which the bond of each intact slot breaks, (1 + critical_stretch) r0 (r0 its
-  // initial length); set with the flags, as critical_stretch only changes in init_style
-  std::vector<double> bond_break_length;
+  std::vector<double> bond_length;  // initial length r0 of the bond in each intact slot
   double critical_stretch = 0.0;    // bond breaks when r/r0 - 1 exceeds it
   double stretch_given = 0.0;       // from the stretch keyword (0: default sigma_t/E)
   double *fragment_label = nullptr;

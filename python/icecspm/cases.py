@@ -46,6 +46,8 @@ __all__ = [
 ]
 
 RESOLUTIONS = ("quick", "paper")
+#: the gradient corrections of pair_style cspm/solid (keyword correction)
+CORRECTIONS = ("cspm", "cspm2", "none")
 
 # Sources quoted by many fields.
 SRC_TABLE1 = "paper Table 1 (shared/data/paper_reference.json table1_level_ice)"
@@ -190,7 +192,7 @@ class SolidCase(CaseBase):
     xsph: float = param(0.5, SRC_STYLE + " (Monaghan 1989 value)", lo=0.0, hi=1.0)
     correction: str = param("cspm", SRC_STYLE + ": the paper's first order (cspm2 bends thin "
                             "plates better but lets odd-even modes through in tension; "
-                            "docs/pair_cspm_solid.rst)", choices=("cspm", "cspm2", "none"))
+                            "docs/pair_cspm_solid.rst)", choices=CORRECTIONS)
     form: str = param("symmetric", SRC_STYLE + "; physics.md §2.4(b)",
                       choices=("symmetric", "difference"))
     hourglass: float = param(0.0, SRC_STYLE + ": hourglass control off (C = 1 removes the "
@@ -628,7 +630,7 @@ class OscillatingPlate(SolidCase):
     correction: str = param("cspm2", "measured: first-order cspm bends the thin plate too "
                             "softly (0.337 / 0.283 s at 5 / 10 particles through H; with "
                             "cspm2 and hourglass 1: 0.271 / 0.262 s)",
-                            choices=("cspm", "cspm2", "none"))
+                            choices=CORRECTIONS)
     hourglass: float = param(1.0, "measured: without it cspm2 at dx = 0.002 lost 59% of the "
                              "energy in 2.25 periods to an odd-even mode and the period "
                              "drifted; with C = 1 energy stays within 0.5%", lo=0.0, hi=1.0)
@@ -1249,7 +1251,7 @@ class ThreePointBending(DamageCase):
                             "gives an elastic slope 31% below 48EI/L0^3, cspm2 4.0% below "
                             "(0.15% above Timoshenko) with the two-speed strength ratio "
                             "0.996; paper grids with cspm2 not run",
-                            choices=("cspm", "cspm2", "none"))
+                            choices=CORRECTIONS)
     E: float = param(6.81e9, SRC_3PB + ": E_Pa", lo=0.0, lo_open=True)
     nu: float = param(0.33, SRC_3PB + ": nu", lo=-1.0, hi=0.5, lo_open=True, hi_open=True)
     rho0: float = param(896.977, SRC_3PB + ": rho", lo=0.0, lo_open=True)

@@ -23,7 +23,7 @@ import numpy as np
 from pathlib import Path
 
 from . import analysis, analytic, reduce
-from .cases import CASES, SRC_TABLE1, DamageCase, param
+from .cases import CASES, CORRECTIONS, SRC_TABLE1, DamageCase, param
 from .deck import FIX_ID, ParticleSet, fmt
 from .dumps import read_frames
 from .errors import IcecspmError
@@ -175,7 +175,7 @@ class FoundationBeam(FloatingSheet):
                                   lo=1.0, hi=3.0)
     correction: str = param("cspm2", "measured (foundation-beam, n_thick 4): first-order CSPM "
                             "bends too softly (edge deflection +13%); the quadratic "
-                            "correction is within 1.4%", choices=("cspm", "cspm2", "none"))
+                            "correction is within 1.4%", choices=CORRECTIONS)
     damping: float = param(1.0, "numerical choice: viscous damping rate x the heave angular "
                            "frequency (quasi-static loading)", lo=0.0, lo_open=True)
     xsph: float = param(0.0, "numerical choice: XSPH off (a static problem)", lo=0.0, hi=1.0)
@@ -403,7 +403,7 @@ class Icebreaking(FloatingSheet):
     n_as: float = param(2.55, SRC_TABLE1 + ": artificial_stress_n", lo=0.0, lo_open=True)
     correction: str = param("cspm2", "measured (foundation-beam): first-order CSPM bends too "
                             "softly at 4-10 particles through the thickness",
-                            choices=("cspm", "cspm2", "none"))
+                            choices=CORRECTIONS)
     speed: float = param(3.0, SRC_TABLE1 + ": slope_speed_m_s", lo=0.0, lo_open=True)
     slope_angle: float = param(25.0, SRC_TABLE1 + ": slope_angle_deg", lo=5.0, hi=85.0)
     contact: float = param(0.01, "measured: penalty stiffness 0.01 E per pair; at 1 and 0.05 "
@@ -763,7 +763,7 @@ class FlexuralPulse(FloatingSheet):
     sheet_length: float = param(40.0, "numerical choice: the free sheet spans ~1 wavelength "
                                 "of the pulse's dominant flexural wave", lo=0.0, lo_open=True)
     correction: str = param("cspm", "numerical choice: first order suffices for the energy "
-                            "balance and is 2.1x cheaper in 2D (docs/performance.md)", choices=("cspm", "cspm2", "none"))
+                            "balance and is 2.1x cheaper in 2D (docs/performance.md)", choices=CORRECTIONS)
     zone: str = param("yes", "case variant: with or without the absorbing zone",
                       choices=("yes", "no"))
     damping_zone: float = param(10.0, SRC_TABLE1 + ": damping_zone_m", lo=0.0, lo_open=True)
