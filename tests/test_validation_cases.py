@@ -85,18 +85,18 @@ def test_three_point_bending(plugin, tmp_path):
 
 @pytest.mark.slow
 def test_foundation_beam(plugin, tmp_path):
-    # Known limitation, measured: with 4 particles through the thickness the outer particle row
-    # sits at 3/4 of the half thickness, so it reaches sigma_t at 4/3 of Eq. 6's edge load
-    # (measured 1107 N/m against 827.5, +33.8%; deflections +0.15% / -1.8%, crack at +1.3%).
-    _check("foundation-beam", tmp_path, known_failures={
-        "edge load at the first broken bond": "the outer particle row of a 4-row beam sees 3/4 "
-                                              "of the surface stress: breaking load above Eq. 6"})
+    # 4 particles through the thickness: the outer row sits at 3/4 of the half thickness, so the
+    # onset at the atom centres (onset centre) came at 4/3 of Eq. 6's edge load (measured 1107
+    # N/m against 827.5, +33.8%); the style's default onset surface checks the outer atoms at
+    # the free surface dx/2 beyond them (measured 832 N/m, +0.5%).
+    _check("foundation-beam", tmp_path)
 
 
 @pytest.mark.slow
 def test_icebreaking(plugin, tmp_path):
     # Known deviation, measured: at 3 m/s the sheet breaks dynamically, closer to the slope
-    # than the static Eq. 7 (pieces of 2.5 and 4.5 m against 7.49 m at the quick parameters).
+    # than the static Eq. 7 (pieces of 4.75 and 7.5 m against 7.49 m at the quick parameters;
+    # 2.5 and 4.5 m with onset centre).
     _check("icebreaking", tmp_path, nprocs=2, known_failures={
         "mean piece length [m]": "dynamic breaking at 3 m/s: pieces shorter than the static "
                                  "breaking length of Eq. 7"})

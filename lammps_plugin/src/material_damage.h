@@ -11,6 +11,11 @@
 // Damage growth: instant (D = 1 at onset) or rate-limited, d(D^{1/3})/dt = c_g / R_s with
 // c_g = 0.4 c_p and R_s = 3h (Grady-Kipp / Benz-Asphaug crack speed), while F >= 0.
 // Degradation: s -> (1 - D) s, p -> (1 - D) p for p < 0 (tension); compressive p is kept.
+// Onset at the surface (numerical choice, docs/pair_cspm_solid.rst "damage onset"): an outer
+// particle stands for the material out to the free surface dx/2 beyond it; where the stress
+// varies across the sheet (bending: the outer row of n sits at (1 - 1/n) of the half
+// thickness) its centre value understates the surface stress. fails_at checks the linearised
+// field sigma_i + G d at an offset d (the pair style passes dx/2 along the outward normal).
 // Header-only, no LAMMPS dependency.
 
 #ifndef ICECSPM_MATERIAL_DAMAGE_H
@@ -55,6 +60,18 @@ struct DruckerPrager {
     return std::sqrt(j2) + alpha * i1 - cohesion;
   }
 
+  // failure of the linearised stress field sigma + G d at the offset d from the atom,
+  // G[c][b] = d sigma_c / d x_b (b < dimension used)
+  bool fails_at(const double sigma[6], const double G[6][3], int dimension, const double d[3]) const
+  {
+    double shifted[6];
+    for (int c = 0; c < 6; c++) {
+      shifted[c] = sigma[c];
+      for (int b = 0; b < dimension; b++) shifted[c] += G[c][b] * d[b];
+    }
+    return fails(shifted);
+  }
+
   bool fails(const double sigma[6]) const
   {
     if (yield_function(sigma) >= 0.0) return true;
@@ -66,6 +83,7 @@ struct DruckerPrager {
     }
     return false;
   }
+
 };
 
 // new damage after one step of rate-limited growth: (D^{1/3} + dt c_g / R_s)^3, capped at 1

@@ -35,7 +35,7 @@ constexpr int kForwardQuadratic = 3 * kMaxQuadraticTerms;    // cspm2 gradient r
 const char *const kStyle = "pair_style cspm/solid";
 constexpr double kMaxHourglassCoeff = 1.0;    // above it the penalty would need its own time-step bound
 constexpr int kArgSmoothingLength = 0;    // index of h among the pair_style arguments
-constexpr int kRestartInts = 12;
+constexpr int kRestartInts = 13;
 constexpr int kRestartReals = 16;
 }    // namespace
 
@@ -123,6 +123,7 @@ void PairCSPMSolid::settings(int narg, char **arg)
   reinit_method = DensityReinit::NONE;
   damage_on = false;
   damage_growth = DamageGrowth::INSTANT;
+  damage_onset = DamageOnset::SURFACE;
   bond_break = BondBreak::ANY;
   contact_scale = 1.0;
   contact_friction = 0.0;
@@ -239,6 +240,13 @@ void PairCSPMSolid::settings(int narg, char **arg)
       else if (value == "rate") damage_growth = DamageGrowth::RATE;
       else error->all(FLERR, iarg + 1, "{}: growth must be instant or rate, got {}", kStyle, value);
       iarg += 2;
+    } else if (keyword == "onset") {
+      need(iarg, 1, keyword);
+      const std::string value = arg[iarg + 1];
+      if (value == "surface") damage_onset = DamageOnset::SURFACE;
+      else if (value == "centre") damage_onset = DamageOnset::CENTRE;
+      else error->all(FLERR, iarg + 1, "{}: onset must be surface or centre, got {}", kStyle, value);
+      iarg += 2;
     } else if (keyword == "break") {
       need(iarg, 1, keyword);
       const std::string value = arg[iarg + 1];
@@ -286,13 +294,13 @@ void PairCSPMSolid::settings(int narg, char **arg)
     } else {
       error->all(FLERR, iarg,
                  "{}: unknown keyword {} (accepted: form, viscosity, artstress, xsph, plane, "
-                 "correction, eigmin, reinit, damage, rankine, growth, break, stretch, contact, damping, "
+                 "correction, eigmin, reinit, damage, rankine, growth, onset, break, stretch, contact, damping, "
                  "friction, hourglass)", kStyle, keyword);
     }
   }
-  if (!damage_on && (rankine || damage_growth != DamageGrowth::INSTANT || bond_break != BondBreak::ANY ||
-                     stretch_given > 0.0))
-    error->all(FLERR, "{}: keywords rankine, growth, break and stretch need the damage keyword "
+  if (!damage_on && (rankine || damage_growth != DamageGrowth::INSTANT || damage_onset != DamageOnset::SURFACE ||
+                     bond_break != BondBreak::ANY || stretch_given > 0.0))
+    error->all(FLERR, "{}: keywords rankine, growth, onset, break and stretch need the damage keyword "
                "(damage sigma_t sigma_c)", kStyle);
   if (damage_on) drucker_prager = DruckerPrager::fit(sigma_t, sigma_c, rankine);
   // materials already set keep their moduli but follow a changed plane state
@@ -469,11 +477,20 @@ void PairCSPMSolid::compute(int eflag, int vflag)
   else if (plane) pass_gradients<2, false>(density_for_volume, advance);
   else if (quadratic) pass_gradients<3, true>(density_for_volume, advance);
   else pass_gradients<3, false>(density_for_volume, advance);
-  if (advance && damage_on) update_damage();
+  const bool onset_at_surface = advance && damage_on && damage_onset == DamageOnset::SURFACE;
+  if (advance && damage_on && !onset_at_surface) update_damage();
 
   comm_mode = CommMode::STATE;
   comm->forward_comm(this, kForwardState + (correction == Correction::CSPM2 ? kForwardQuadratic : 0) +
                                (hourglass_coeff > 0.0 ? kHourglassMapValues : 0));
+  if (onset_at_surface) {
+    // the stress gradient needs the neighbours' updated stress: onset after the state
+    // exchange, then the new damage to the ghosts
+    fill_total_stress();
+    update_damage();
+    comm_mode = CommMode::DAMAGE;
+    comm->forward_comm(this, 1);
+  }
 
   prepare_stress();
   if (plane) pass_forces<2>(advance);
@@ -751,20 +768,32 @@ void PairCSPMSolid::pass_gradients(const double *density, bool advance)
    sigma/rho^2 and artificial stress for owned and ghost atoms
 ------------------------------------------------------------------------------------------------ */
 
-void PairCSPMSolid::prepare_stress()
+// sigma_i = (1 - D) s_i - p_eff I of owned and ghost atoms (material_damage.h)
+void PairCSPMSolid::fill_total_stress()
 {
   const int nall = atom->nlocal + atom->nghost;
   int *type = atom->type;
   double *rho = atom->rho;
   double **stress = fix->deviatoric_stress();
   const double *damage = fix->damage();
-  const int dim = domain->dimension;
+  const bool plane_stress = stress_state == StressState::PLANE_STRESS;
   for (int i = 0; i < nall; i++) {
     if (!solid_type[type[i]]) continue;
-    const double p = materials[type[i]].pressure(rho[i]);
-    double sigma[6];
-    degraded_stress(stress[i], p, damage[i], stress_state == StressState::PLANE_STRESS, sigma);
-    for (int k = 0; k < 6; k++) total_stress[i][k] = sigma[k];
+    degraded_stress(stress[i], materials[type[i]].pressure(rho[i]), damage[i], plane_stress, total_stress[i]);
+  }
+}
+
+void PairCSPMSolid::prepare_stress()
+{
+  const int nall = atom->nlocal + atom->nghost;
+  int *type = atom->type;
+  double *rho = atom->rho;
+  const double *damage = fix->damage();
+  const int dim = domain->dimension;
+  fill_total_stress();
+  for (int i = 0; i < nall; i++) {
+    if (!solid_type[type[i]]) continue;
+    const double *sigma = total_stress[i];
     inverse_density[i] = 1.0 / rho[i];
     // sigma_i A_i^{-1} (row-major 3x3): the stress paired with the first-order gradient
     // (cspm2 pairs the stress with its own weights in pass 2)
@@ -1200,8 +1229,63 @@ void PairCSPMSolid::rebuild_bond_flags()
 }
 
 /* ---------------------------------------------------------------------------------------------
-   damage onset on the (undegraded) trial stress after the stress update; owned atoms
+   damage onset on the (undegraded) trial stress after the stress update; owned atoms. With
+   onset surface, atoms of the outer layer are also checked at the free surface dx/2 beyond
+   them, on the linearised stress field (material_damage.h)
 ------------------------------------------------------------------------------------------------ */
+
+// G[c][b] = d sigma_c / d x_b of owned atom i from total_stress (current stresses of i and its
+// bonded neighbours), with the corrected gradient weights of pass 1 (this step's kernel
+// cache). Returns true, with the offset to the surface, if i is in the outer layer: no bonded
+// neighbour lies more than 3/4 dx beyond it along its outward normal -sum_j V_j grad_i W_ij
+// (a neighbour one row further out lies dx beyond; the neighbours of a corner atom along its
+// two faces 0.71 dx).
+bool PairCSPMSolid::stress_gradient(int i, double G[6][3], double surface_offset[3]) const
+{
+  const int dim = domain->dimension;
+  double **x = atom->x;
+  const double inv_h = 1.0 / kernel.smoothing_length();
+  const char *bonded = bond_slots(i);
+  const double *sigma_i = total_stress[i];
+  double M[3][3];
+  sym_to_matrix(correction_inverse[i], M);
+  double normal[3] = {0.0, 0.0, 0.0};
+  for (int c = 0; c < 6; c++) G[c][0] = G[c][1] = G[c][2] = 0.0;
+  for (int e = kernels_begin[i]; e < kernels_end[i]; e++) {
+    if (bonded && !bonded[neighbour_kernels.slot[e]]) continue;
+    const int j = neighbour_kernels.j[e];
+    const double d[3] = {x[i][0] - x[j][0], x[i][1] - x[j][1], dim == 3 ? x[i][2] - x[j][2] : 0.0};
+    // V_j grad_i W_ij = V_j (W'/r) (x_i - x_j): its sum points into the body
+    const double vfac = volume_of[j] * neighbour_kernels.dw_over_r[e];
+    for (int b = 0; b < dim; b++) normal[b] -= vfac * d[b];
+    double g[3] = {0.0, 0.0, 0.0};
+    if (correction == Correction::CSPM2) {
+      const double p[3] = {-d[0] * inv_h, -d[1] * inv_h, -d[2] * inv_h};
+      quadratic_weight(quadratic_rows[i], dim, p, volume_of[j] * neighbour_kernels.w[e] * inv_h, g);
+    } else {
+      // V_j (W'/r) A_i^{-1} (x_i - x_j), the weight of the first-order velocity gradient
+      for (int b = 0; b < dim; b++) g[b] = vfac * (M[b][0] * d[0] + M[b][1] * d[1] + M[b][2] * d[2]);
+    }
+    const double *sigma_j = total_stress[j];
+    for (int c = 0; c < 6; c++) {
+      const double difference = sigma_j[c] - sigma_i[c];
+      for (int b = 0; b < dim; b++) G[c][b] += difference * g[b];
+    }
+  }
+  const double length = std::sqrt(normal[0] * normal[0] + normal[1] * normal[1] + normal[2] * normal[2]);
+  if (!(length > 0.0)) return false;
+  for (int b = 0; b < 3; b++) normal[b] /= length;
+  const double beyond = 0.75 * particle_spacing;
+  for (int e = kernels_begin[i]; e < kernels_end[i]; e++) {
+    if (bonded && !bonded[neighbour_kernels.slot[e]]) continue;
+    const int j = neighbour_kernels.j[e];
+    double along = 0.0;
+    for (int b = 0; b < dim; b++) along += (x[j][b] - x[i][b]) * normal[b];
+    if (along > beyond) return false;
+  }
+  for (int b = 0; b < 3; b++) surface_offset[b] = 0.5 * particle_spacing * normal[b];
+  return true;
+}
 
 void PairCSPMSolid::update_damage()
 {
@@ -1218,7 +1302,12 @@ void PairCSPMSolid::update_damage()
     if (!solid_type[type[i]] || unbreakable_type[type[i]] || damage[i] >= 1.0) continue;
     double trial[6];
     degraded_stress(stress[i], materials[type[i]].pressure(rho[i]), 0.0, plane_stress, trial);
-    if (!drucker_prager.fails(trial)) continue;
+    bool fails = drucker_prager.fails(trial);
+    if (!fails && damage_onset == DamageOnset::SURFACE) {
+      double G[6][3], offset[3];
+      if (stress_gradient(i, G, offset)) fails = drucker_prager.fails_at(trial, G, domain->dimension, offset);
+    }
+    if (!fails) continue;
     if (damage_growth == DamageGrowth::INSTANT) damage[i] = 1.0;
     else damage[i] = grow_damage(damage[i], dt, 0.4 * materials[type[i]].longitudinal_speed, crack_length);
   }
@@ -1294,6 +1383,9 @@ int PairCSPMSolid::pack_forward_comm(int n, int *list_send, double *buf, int /*p
     for (int k = 0; k < n; k++) buf[m++] = atom->rho[list_send[k]];
   } else if (comm_mode == CommMode::FRAGMENT) {
     for (int k = 0; k < n; k++) buf[m++] = fragment_label[list_send[k]];
+  } else if (comm_mode == CommMode::DAMAGE) {
+    const double *damage = fix->damage();
+    for (int k = 0; k < n; k++) buf[m++] = damage[list_send[k]];
   } else if (comm_mode == CommMode::DISPLACEMENT) {
     for (int k = 0; k < n; k++)
       for (int c = 0; c < 3; c++) buf[m++] = displacement[list_send[k]][c];
@@ -1325,6 +1417,9 @@ void PairCSPMSolid::unpack_forward_comm(int n, int first, double *buf)
     for (int i = first; i < last; i++) atom->rho[i] = buf[m++];
   } else if (comm_mode == CommMode::FRAGMENT) {
     for (int i = first; i < last; i++) fragment_label[i] = buf[m++];
+  } else if (comm_mode == CommMode::DAMAGE) {
+    double *damage = fix->damage();
+    for (int i = first; i < last; i++) damage[i] = buf[m++];
   } else if (comm_mode == CommMode::DISPLACEMENT) {
     for (int i = first; i < last; i++)
       for (int c = 0; c < 3; c++) displacement[i][c] = buf[m++];
@@ -1355,7 +1450,8 @@ void PairCSPMSolid::write_restart_settings(FILE *fp)
                                   static_cast<int>(stress_state), plane_keyword_given, static_cast<int>(correction),
                                   reinit_every, static_cast<int>(reinit_method), damage_on,
                                   drucker_prager.rankine_cutoff, static_cast<int>(damage_growth),
-                                  static_cast<int>(bond_break), static_cast<int>(hourglass_fit)};
+                                  static_cast<int>(bond_break), static_cast<int>(hourglass_fit),
+                                  static_cast<int>(damage_onset)};
   const double reals[kRestartReals] = {h, particle_spacing, visc_alpha, visc_beta, artstress_eps,
                                        artstress_exponent, xsph_eps, eig_floor, cfl_number,
                                        drucker_prager.tensile_strength,
@@ -1401,6 +1497,7 @@ void PairCSPMSolid::read_restart_settings(FILE *fp)
   contact_friction = reals[13];
   contact_damping = reals[14];
   hourglass_fit = static_cast<HourglassFit>(ints[11]);
+  damage_onset = static_cast<DamageOnset>(ints[12]);
   hourglass_coeff = reals[15];
   if (damage_on) drucker_prager = DruckerPrager::fit(reals[9], reals[10], ints[8] != 0);
 }

@@ -89,8 +89,11 @@ class PairCSPMSolid : public LAMMPS_NS::Pair {
   void fragment_labels(double *labels_out);
 
  private:
-  enum class CommMode { VOLUME_DENSITY, DENSITY, STATE, FRAGMENT, DISPLACEMENT };
+  enum class CommMode { VOLUME_DENSITY, DENSITY, STATE, FRAGMENT, DISPLACEMENT, DAMAGE };
   enum class DamageGrowth { INSTANT, RATE };
+  // where the onset criterion is checked: at the atom, or for outer atoms also at the free
+  // surface dx/2 beyond it
+  enum class DamageOnset { CENTRE, SURFACE };
   enum class BondBreak { ANY, OPENING };
 
   // settings
@@ -112,6 +115,7 @@ class PairCSPMSolid : public LAMMPS_NS::Pair {
   bool damage_on = false;
   DruckerPrager drucker_prager;
   DamageGrowth damage_growth = DamageGrowth::INSTANT;
+  DamageOnset damage_onset = DamageOnset::SURFACE;
   BondBreak bond_break = BondBreak::ANY;
   double contact_scale = 1.0;
   double contact_friction = 0.0;    // Coulomb mu of broken/unbonded contacts
@@ -195,6 +199,8 @@ class PairCSPMSolid : public LAMMPS_NS::Pair {
   void rebuild_bond_flags();
   const char *bond_slots(int i) const { return damage_on ? bond_flag.data() + bond_offset[i] : nullptr; }
   void update_damage();
+  bool stress_gradient(int i, double G[6][3], double surface_offset[3]) const;
+  void fill_total_stress();
   void grow_work_arrays();
   void reinitialise_density(const double *density);
   // the passes are specialised on the dimension (in 2D the z components are never touched) and

@@ -896,6 +896,10 @@ class DamageCase(SolidCase):
                          choices=("no", "yes"))
     growth: str = param("instant", "style default: instant brittle damage (physics.md §4.5)",
                         choices=("instant", "rate"))
+    onset: str = param("surface", "style default (keyword onset): outer atoms are also "
+                       "checked at the free surface dx/2 beyond them (measured: the floating "
+                       "beam's breaking load +33.8% of Eq. 6 at the atom centres, +0.5% at the "
+                       "surface)", choices=("surface", "centre"))
     break_rule: str = param("any", "style default (keyword break): any pair with a fully "
                             "damaged end breaks (physics.md §4.5 step 4)",
                             choices=("any", "opening"))
@@ -916,7 +920,7 @@ class DamageCase(SolidCase):
     def pair_line(self) -> str:
         s = (super().pair_line()
              + f" damage {fmt(self.sigma_t)} {fmt(self.sigma_c)} rankine {self.rankine}"
-             f" growth {self.growth} break {self.break_rule}")
+             f" growth {self.growth} onset {self.onset} break {self.break_rule}")
         if self.stretch > 0.0:
             s += f" stretch {fmt(self.stretch)}"
         s += f" contact {fmt(self.contact)}"
