@@ -124,9 +124,16 @@ def test_material_validation():
 def test_stable_dt_matches_physics_example():
     # physics.md §3.8: ice, h = 0.12 m, C = 0.25 with c = c_p only: 1.24e-5 s
     assert a.stable_dt(0.12, 4e9, 0.3, 917.0, alpha=0.0) == pytest.approx(1.24e-5, rel=2e-3)
-    # the viscous term lowers it: C h / (c_p + 0.6 alpha c0)
-    dt = a.stable_dt(0.12, 4e9, 0.3, 917.0, alpha=1.0)
-    assert dt == pytest.approx(0.25 * 0.12 / (a.c_p(4e9, 0.3, 917) + 0.6 * a.c0(4e9, 0.3, 917)))
+    cp, c0 = a.c_p(4e9, 0.3, 917), a.c0(4e9, 0.3, 917)
+    # alpha = 1: the viscous step h / (c_p + 0.6 c0) is above the Courant step: C h / c_p rules
+    assert a.stable_dt(0.12, 4e9, 0.3, 917.0, alpha=1.0) == pytest.approx(0.25 * 0.12 / cp)
+    # Table 1's alpha = beta = 5 at 3 m/s, phi ~ h v / dx: the viscous step is 1.47e-5 s, still
+    # above the Courant step; a large max|phi| makes the viscous step the smaller one
+    assert a.stable_dt(0.12, 4e9, 0.3, 917.0, alpha=5.0, beta=5.0, vmax=3.0,
+                       phimax=3.6) == pytest.approx(0.25 * 0.12 / (cp + 3.0))
+    dt = a.stable_dt(0.12, 4e9, 0.3, 917.0, alpha=5.0, beta=5.0, phimax=2000.0)
+    assert dt == pytest.approx(0.12 / (cp + 0.6 * (5.0 * c0 + 5.0 * 2000.0)))
+    assert dt < 0.25 * 0.12 / cp
 
 
 # ---------------------------------------------------------------- cantilever (§9.1)

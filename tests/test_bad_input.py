@@ -139,10 +139,11 @@ def test_fix_unknown_keyword_and_cfl_range():
 
 
 def test_timestep_above_stable_estimate():
-    # c_p = 2423 m/s, c0 = 1907 m/s for E = 4 GPa, nu = 0.3, rho = 917 (physics.md 3.8):
-    # dt_stable = 0.25 * 0.012 / (2423 + 0.6 * 1907) = 8.41e-7 s
-    expect_error(r"timestep 1e-06 s exceeds the stable estimate 8.41\d*e-07 s at step 0",
-                 timestep="1e-6")
+    # c_p = 2423 m/s, c0 = 1907 m/s for E = 4 GPa, nu = 0.3, rho = 917 (physics.md 3.8), at
+    # rest with viscosity 1 1: the Courant step 0.25 * 0.012 / 2423 = 1.238e-6 s rules (the
+    # viscous step 0.012 / (2423 + 0.6 * 1907) = 3.36e-6 s)
+    expect_error(r"timestep 1.3e-06 s exceeds the stable estimate 1.238\d*e-06 s at step 0",
+                 timestep="1.3e-6")
 
 
 def test_friction_range():

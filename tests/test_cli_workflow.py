@@ -155,7 +155,7 @@ def test_report_of_a_run_without_lammps(tmp_path):
 # ---------------------------------------------------------------- end to end
 @pytest.mark.lammps
 def test_run_then_report_end_to_end(plugin, tmp_path):
-    """bar-wave over 1.5 periods (~2500 steps) from a TOML file through the console entry
+    """bar-wave over 1.5 periods (~1700 steps) from a TOML file through the console entry
     point; then report rewrites the same record from the files alone."""
     toml = _toml(tmp_path, 'case = "bar-wave"\nn_periods = 1.5\n', "bar.toml")
     out = tmp_path / "bar"
@@ -167,7 +167,9 @@ def test_run_then_report_end_to_end(plugin, tmp_path):
     rows = read_json(out / "run.json")
     assert [tuple(x) for x in rows] == [ROW_KEYS]
     assert rows[0]["pass"] and rows[0]["rel_error"] < 0.02
-    assert rec["log"]["error"] is None and rec["log"]["total_steps"] > 2000
+    # the log parser read the run's own length (1.5 periods, about 1700 steps)
+    planned = json.loads((out / "case.json").read_text())["derived"]["total_steps"]
+    assert rec["log"]["error"] is None and rec["log"]["total_steps"] == planned > 1000
     assert rec["histories"]["history.dat"]["stats"]["v_amp"]["peak"] > 0
     assert (out / "history_dat.png").is_file()
     # regenerate from the files alone

@@ -228,8 +228,8 @@ void FixCSPMSolid::check_state(const char *where)
   const double dt_stable = global[0];
   if (update->dt > dt_stable * (1.0 + 1.0e-12))
     error->all(FLERR, "{}: timestep {} s exceeds the stable estimate {} s at step {} ({}); "
-               "the estimate is cfl * min_i h/(c_p + |v_i| + 0.6(alpha c0 + beta max|phi_ij|)) with "
-               "cfl = {}: use timestep <= {} or change cfl",
+               "the estimate is min_i min(cfl h/(c_p + |v_i|), h/(c_p + 0.6(alpha c0 + beta max|phi_ij|))) "
+               "with cfl = {}: use timestep <= {}, or change cfl or the viscosity",
                kStyle, update->dt, dt_stable, update->ntimestep, where, cfl_number, dt_stable);
 }
 

@@ -1038,10 +1038,13 @@ void PairCSPMSolid::pass_forces(bool advance)
     for (int k = 0; k < DIM; k++) f[i][k] += mi * acc[k] + contact[k];
     if (hourglass_coeff > 0.0) add_hourglass_forces(i, bonded, f[i]);
 
+    // physics.md §3.8: the Courant step C h/(c_p + |v|) and Monaghan's viscous step
+    // h/(c_p + 0.6 (alpha c0 + beta max|phi|)), the smaller of the two
     const double speed = std::sqrt(v[i][0] * v[i][0] + v[i][1] * v[i][1] + v[i][2] * v[i][2]);
-    const double signal = mat_i.longitudinal_speed + speed +
-        0.6 * (visc_alpha * mat_i.bulk_sound_speed + visc_beta * phi_max);
-    const double dt_i = cfl_number * h / signal;
+    const double courant = cfl_number * h / (mat_i.longitudinal_speed + speed);
+    const double viscous = h / (mat_i.longitudinal_speed +
+                                0.6 * (visc_alpha * mat_i.bulk_sound_speed + visc_beta * phi_max));
+    const double dt_i = std::fmin(courant, viscous);
     if (dt_i < dt_stable_local) dt_stable_local = dt_i;
   }
 }

@@ -181,14 +181,16 @@ def stable_dt(
     phimax: float = 0.0,
     cfl: float = 0.25,
 ) -> float:
-    """Stable time step as ``fix cspm/solid`` estimates it (docs/fix_cspm_solid.rst):
-
-    C h / (c_p + |v| + 0.6 (alpha c0 + beta max|phi|)), C = ``cfl`` (default 0.25).
+    """Stable time step as ``fix cspm/solid`` estimates it (docs/fix_cspm_solid.rst,
+    physics.md §3.8): the smaller of the Courant step C h / (c_p + |v|), C = ``cfl`` (default
+    0.25), and Monaghan's viscous step h / (c_p + 0.6 (alpha c0 + beta max|phi|)).
     """
     if h <= 0 or cfl <= 0:
         raise IcecspmError("h and cfl must be > 0")
-    denom = c_p(E, nu, rho) + vmax + 0.6 * (alpha * c0(E, nu, rho) + beta * phimax)
-    return cfl * h / denom
+    speed = c_p(E, nu, rho)
+    courant = cfl * h / (speed + vmax)
+    viscous = h / (speed + 0.6 * (alpha * c0(E, nu, rho) + beta * phimax))
+    return min(courant, viscous)
 
 
 # --------------------------------------------------------------------------- plate (§9.1)

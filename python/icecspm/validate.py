@@ -491,6 +491,11 @@ TPB_SPEED_FACTOR = 2.0
 TPB_SMOOTHING_PERIODS = 0.05
 #: load window of the elastic-slope fit, fractions of the (smoothed) peak load, before it
 TPB_FIT_WINDOW = (0.2, 0.6)
+#: running mean of load and deflection for the slope fit, in T1: the beam rings at its own
+#: bending period while loaded, and a mean over one period removes that ringing from both
+#: signals alike (a linear P(deflection) stays linear). Measured on the coarse beam: the
+#: slope moved by up to 8 points between fit windows with the 0.05 T1 mean, by 1 with T1.
+TPB_SLOPE_SMOOTHING_PERIODS = 1.0
 
 
 def _bending_curve(case, run_dir: Path) -> dict:
@@ -505,8 +510,11 @@ def _bending_curve(case, run_dir: Path) -> dict:
     Ps = analysis.moving_average(P, w)
     k = int(np.argmax(Ps))
     lo, hi = TPB_FIT_WINDOW
-    sel = (Ps >= lo * Ps[k]) & (Ps <= hi * Ps[k]) & (np.arange(P.size) < k)
-    slope = analysis.fit_slope(defl[sel], Ps[sel]) if sel.sum() >= 2 else None
+    w_slope = max(1, int(round(TPB_SLOPE_SMOOTHING_PERIODS * case.bending_period / dt_s)))
+    P_rising = analysis.moving_average(P[:k], w_slope)
+    defl_rising = analysis.moving_average(defl[:k], w_slope)
+    sel = (P_rising >= lo * Ps[k]) & (P_rising <= hi * Ps[k])
+    slope = analysis.fit_slope(defl_rising[sel], P_rising[sel]) if sel.sum() >= 2 else None
     dmg_col = "c_dmax"
     # t = 0 is intact by construction (peri's damage/atom reports 1 on a few atoms at step 0,
     # before its bond family is complete); round-off threshold 1e-6
@@ -571,9 +579,12 @@ def validate_three_point_bending(resolution: str = "quick", out="runs/validate",
              "stiffness_euler_bernoulli": k_eb, "stiffness_timoshenko": k_ti,
              "shear_share_of_deflection": 1.0 - k_ti / k_eb,
              "failure_load_at_sigma_t": base.failure_load(),
-             "outer_particle_onset_strength": base.sigma_t * base.height /
-             (base.height - base.dx),
+             # nominal strength at the first onset: sigma_t with onset surface; with onset
+             # centre the outer row (at h/2 - dx/2) reaches sigma_t first at h/(h - dx) of it
+             "onset_strength_nominal": base.sigma_t if base.onset == "surface" else
+             base.sigma_t * base.height / (base.height - base.dx),
              "smoothing_window_T1": TPB_SMOOTHING_PERIODS, "fit_window": TPB_FIT_WINDOW,
+             "slope_smoothing_window_T1": TPB_SLOPE_SMOOTHING_PERIODS,
              "runs": {k: {kk: vv for kk, vv in v.items() if not isinstance(vv, np.ndarray)}
                       for k, v in curves.items()}}
         details[level] = d
