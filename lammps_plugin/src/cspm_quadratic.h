@@ -51,16 +51,17 @@ inline void quadratic_basis(const double p[3], int dimension, double q[kMaxQuadr
   q[8] = p[1] * p[2];
 }
 
-// Solve M x_k = b_k for the nrhs (<= 3) right-hand sides b_k (the rows of B) by Gauss-Jordan
-// with partial pivoting; M is n x n (row-major, leading dimension kMaxQuadraticTerms) and is
-// not modified. X row k = x_k (for symmetric M: X = B M^{-1}). Returns false if a pivot is
-// below tol times the largest diagonal entry. Shared by the cspm2 gradient and the hourglass
-// control fit.
-inline bool solve_rows(const double M[kMaxQuadraticTerms][kMaxQuadraticTerms],
-                       const double B[3][kMaxQuadraticTerms], int n, int nrhs, double tol,
-                       double X[3][kMaxQuadraticTerms])
+// Solve M x_k = b_k for the nrhs (<= MAX_RHS) right-hand sides b_k (the rows of B) by
+// Gauss-Jordan with partial pivoting; M is n x n (row-major, leading dimension
+// kMaxQuadraticTerms) and is not modified. X row k = x_k (for symmetric M: X = B M^{-1}). Returns
+// false if a pivot is below tol times the largest diagonal entry; the pivots and that test
+// depend on M only, so every set of right-hand sides sees the same decisions.
+template <int MAX_RHS>
+inline bool gauss_jordan_rows(const double M[kMaxQuadraticTerms][kMaxQuadraticTerms],
+                              const double B[MAX_RHS][kMaxQuadraticTerms], int n, int nrhs,
+                              double tol, double X[MAX_RHS][kMaxQuadraticTerms])
 {
-  double aug[kMaxQuadraticTerms][kMaxQuadraticTerms + 3];
+  double aug[kMaxQuadraticTerms][kMaxQuadraticTerms + MAX_RHS];
   double scale = 0.0;
   for (int a = 0; a < n; a++) {
     for (int b = 0; b < n; b++) aug[a][b] = M[a][b];
@@ -90,6 +91,15 @@ inline bool solve_rows(const double M[kMaxQuadraticTerms][kMaxQuadraticTerms],
   for (int k = 0; k < nrhs; k++)
     for (int a = 0; a < n; a++) X[k][a] = aug[a][n + k];
   return true;
+}
+
+// gauss_jordan_rows for up to 3 right-hand sides. Shared by the cspm2 gradient and the
+// hourglass control fit.
+inline bool solve_rows(const double M[kMaxQuadraticTerms][kMaxQuadraticTerms],
+                       const double B[3][kMaxQuadraticTerms], int n, int nrhs, double tol,
+                       double X[3][kMaxQuadraticTerms])
+{
+  return gauss_jordan_rows<3>(M, B, n, nrhs, tol, X);
 }
 
 // The first nrhs rows of M^{-1} (M symmetric): solve_rows with the first unit vectors.

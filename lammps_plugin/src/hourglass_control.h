@@ -24,6 +24,9 @@
 // (u_ij = H q(X_ij) + e_ij, G = H + [h I | 0]: the same minimiser and residual, since the linear
 // terms of q reproduce X_ij exactly): the residual is then round-off relative to |u|, not to
 // |x|, and exactly zero in the reference configuration.
+// M_i depends on the reference neighbourhood only: HourglassMoments forms it and its inverse
+// once (the pair style keeps them until the neighbour list or the bonds of i change), and each
+// step only N_i and G_i = N_i M_i^{-1} are formed (hourglass_map_from_inverse).
 // The pair term is antisymmetric (linear momentum exact); Phi is invariant under translation
 // and rotation of the current configuration (G absorbs the rotation), so the forces conserve
 // angular momentum and do no work in a rigid motion; Phi is a potential, so the total energy
@@ -116,6 +119,96 @@ class HourglassFitter {
   double M_[kMaxHourglassTerms][kMaxHourglassTerms];
   double N_[3][kMaxHourglassTerms];
 };
+
+// The moment matrix M_i of one atom and its inverse: the part of HourglassFitter that depends on
+// the reference neighbourhood only (same sums, same pivots and fallback).
+class HourglassMoments {
+ public:
+  HourglassMoments(int dimension, HourglassFit fit)
+      : dim_(dimension), n_(hourglass_terms(dimension, fit))
+  {
+    for (int a = 0; a < kMaxHourglassTerms; a++)
+      for (int b = 0; b < kMaxHourglassTerms; b++) M_[a][b] = 0.0;
+  }
+
+  int terms() const { return n_; }
+
+  void add(const double q[kMaxHourglassTerms], double weight)
+  {
+    for (int a = 0; a < n_; a++) {
+      const double wq = weight * q[a];
+      for (int b = a; b < n_; b++) M_[a][b] += wq * q[b];
+    }
+  }
+
+  // inverse[a * terms() + b] = (M^{-1})_ab for a, b < the returned number of terms used: all of
+  // them, the linear d where the quadratic M is singular (HourglassFitter's fallback), 0 if
+  // singular (inactive)
+  int invert(double *inverse) const
+  {
+    for (int k = 0; k < n_ * n_; k++) inverse[k] = 0.0;
+    double M[kMaxHourglassTerms][kMaxHourglassTerms];
+    for (int a = 0; a < n_; a++)
+      for (int b = 0; b < n_; b++) M[a][b] = a <= b ? M_[a][b] : M_[b][a];
+    double unit[kMaxHourglassTerms][kMaxHourglassTerms] = {};
+    for (int a = 0; a < n_; a++) unit[a][a] = 1.0;
+    double X[kMaxHourglassTerms][kMaxHourglassTerms];
+    constexpr double tol = 1.0e-8;
+    int used = 0;
+    if (gauss_jordan_rows<kMaxHourglassTerms>(M, unit, n_, n_, tol, X)) used = n_;
+    else if (n_ > dim_ && gauss_jordan_rows<kMaxHourglassTerms>(M, unit, dim_, dim_, tol, X)) used = dim_;
+    for (int a = 0; a < used; a++)
+      for (int b = 0; b < used; b++) inverse[a * n_ + b] = X[a][b];
+    return used;
+  }
+
+ private:
+  int dim_;
+  int n_;
+  double M_[kMaxHourglassTerms][kMaxHourglassTerms];
+};
+
+// q(p) for p = X / h already formed, dimension and fit known at compile time (TERMS = DIM:
+// linear fit, else quadratic): the same products as hourglass_basis
+template <int DIM, int TERMS>
+inline void hourglass_basis_of_scaled(const double p[3], double q[kMaxHourglassTerms])
+{
+  static_assert(TERMS == DIM || TERMS == (DIM == 2 ? 5 : 9), "terms of a linear or quadratic fit");
+  for (int a = 0; a < DIM; a++) q[a] = p[a];
+  if (TERMS == DIM) return;
+  if (DIM == 2) {
+    q[2] = p[0] * p[0];
+    q[3] = p[0] * p[1];
+    q[4] = p[1] * p[1];
+    return;
+  }
+  q[3] = p[0] * p[0];
+  q[4] = p[1] * p[1];
+  q[5] = p[2] * p[2];
+  q[6] = p[0] * p[1];
+  q[7] = p[0] * p[2];
+  q[8] = p[1] * p[2];
+}
+
+// The map as HourglassFitter::solve stores it, H = N M^{-1}, from N (its first `rows` rows; the
+// others are zero) and the inverse of HourglassMoments::invert with `used` terms (of `terms`).
+// Returns the active flag.
+inline int hourglass_map_from_inverse(const double N[3][kMaxHourglassTerms], const double *inverse,
+                                      int terms, int used, int rows, double *map)
+{
+  for (int k = 0; k < kHourglassMapValues; k++) map[k] = 0.0;
+  if (used == 0) return 0;
+  for (int k = 0; k < rows; k++) {
+    double *row = map + k * kMaxHourglassTerms;
+    for (int a = 0; a < used; a++) {
+      const double n_ka = N[k][a];
+      const double *inverse_row = inverse + a * terms;
+      for (int b = 0; b < used; b++) row[b] += n_ka * inverse_row[b];
+    }
+  }
+  map[kHourglassActive] = 1.0;
+  return 1;
+}
 
 // e = u_rel - H q  (= x_ij - G q(X_ij))
 inline void hourglass_residual(const double *map, int n, const double q[kMaxHourglassTerms],

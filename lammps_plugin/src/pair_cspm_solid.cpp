@@ -72,6 +72,7 @@ PairCSPMSolid::~PairCSPMSolid()
   memory->destroy(hourglass_map);
   memory->destroy(hourglass_stiffness);
   memory->destroy(hourglass_energy_of);
+  memory->destroy(reference_image);
 }
 
 void PairCSPMSolid::allocate()
@@ -371,6 +372,7 @@ void PairCSPMSolid::init_style()
     critical_stretch = stretch_given > 0.0 ? stretch_given : 2.0 * drucker_prager.tensile_strength / stiffest;
   }
   neighbor->add_request(this, NeighConst::REQ_FULL);
+  hourglass_cache_valid = false;    // settings, masses or types may have changed since the last run
 }
 
 double PairCSPMSolid::init_one(int i, int j)
@@ -407,6 +409,9 @@ void PairCSPMSolid::grow_work_arrays()
   memory->destroy(hourglass_map);
   memory->destroy(hourglass_stiffness);
   memory->destroy(hourglass_energy_of);
+  memory->destroy(reference_image);
+  hourglass_cache_valid = false;    // the ghost reference images are gone
+  memory->create(reference_image, nmax_alloc, 3, "cspm/solid:reference_image");
   memory->create(fragment_label, nmax_alloc, "cspm/solid:fragment_label");
   memory->create(displacement, nmax_alloc, 3, "cspm/solid:displacement");
   memory->create(hourglass_map, nmax_alloc, kHourglassMapValues, "cspm/solid:hourglass_map");
@@ -452,7 +457,10 @@ void PairCSPMSolid::compute(int eflag, int vflag)
     comm->forward_comm(this, 1);
   }
 
-  if (hourglass_coeff > 0.0) update_displacements();
+  if (hourglass_coeff > 0.0) {
+    update_displacements();
+    update_hourglass_cache();
+  }
 
   const double *density_for_volume = atom->rho;
   if (!advance) {
@@ -629,16 +637,16 @@ void PairCSPMSolid::pass_gradients(const double *density, bool advance)
   double *const cached_dw_over_r = neighbour_kernels.dw_over_r.data();
   int cached = 0;
   const bool with_hourglass = hourglass_coeff > 0.0;
-  hourglass_begin.assign(nlocal, 0);
-  hourglass_end.assign(nlocal, 0);
-  hourglass_pairs.clear();
+  const bool quadratic_hourglass = hourglass_fit == HourglassFit::QUADRATIC;
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
     const int itype = type[i];
     kernels_begin[i] = kernels_end[i] = cached;
-    hourglass_begin[i] = hourglass_end[i] = static_cast<int>(hourglass_pairs.size());
     if (!solid[itype]) continue;
-    if (with_hourglass) fit_hourglass_map(i);
+    if (with_hourglass) {
+      if (quadratic_hourglass) fit_hourglass_map<DIM, DIM == 2 ? 5 : 9>(i);
+      else fit_hourglass_map<DIM, DIM>(i);
+    }
     double A[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
     double B[3][3] = {{0.0}};
     double xs[3] = {0.0, 0.0, 0.0};
@@ -817,6 +825,9 @@ void PairCSPMSolid::pass_forces(bool advance)
   const bool with_friction = contact_friction > 0.0;
   const bool with_reduced_mass = with_friction || contact_damping > 0.0;
   const double break_factor = 1.0 + critical_stretch;    // a bond breaks beyond this x r0
+  const bool with_hourglass = hourglass_coeff > 0.0;
+  const bool quadratic_hourglass = hourglass_fit == HourglassFit::QUADRATIC;
+  char *const hourglass_rebuild = with_hourglass ? hourglass_stale.data() : nullptr;
   const int *const cached_j = neighbour_kernels.j.data();
   const int *const cached_slot = neighbour_kernels.slot.data();
   const double *const cached_r = neighbour_kernels.r.data();
@@ -876,6 +887,7 @@ void PairCSPMSolid::pass_forces(bool advance)
             (bond_break == BondBreak::ANY || dvdx > 0.0)) {
           bonded[jj] = 0;
           intact = false;
+          if (hourglass_rebuild) hourglass_rebuild[i] = 1;    // its reference pairs and M_i change
           fix->remove_partner(i, tag[j]);
         }
         if (!intact) {
@@ -1007,7 +1019,10 @@ void PairCSPMSolid::pass_forces(bool advance)
     }
     const double mi = mass[i];
     for (int k = 0; k < DIM; k++) f[i][k] += mi * acc[k] + contact[k];
-    if (hourglass_coeff > 0.0) add_hourglass_forces(i, bonded, f[i]);
+    if (with_hourglass) {
+      if (quadratic_hourglass) add_hourglass_forces<DIM, DIM == 2 ? 5 : 9>(i, bonded, f[i]);
+      else add_hourglass_forces<DIM, DIM>(i, bonded, f[i]);
+    }
 
     const double speed = std::sqrt(v[i][0] * v[i][0] + v[i][1] * v[i][1] + v[i][2] * v[i][2]);
     const double signal = mat_i.longitudinal_speed + speed +
@@ -1023,11 +1038,12 @@ void PairCSPMSolid::pass_forces(bool advance)
 
 double PairCSPMSolid::reference_volume(int i) const
 {
-  return mass_of[i] / materials[atom->type[i]].reference_density;
+  return atom_mass(i) / materials[atom->type[i]].reference_density;
 }
 
-// u_i = x_i (unwrapped with the image flags) - X_i for owned atoms, then to the ghosts, so
-// that X_ij = x_ij - (u_j - u_i) is the reference vector of the very image j of the pair
+// u_i = x_i (unwrapped with the image flags) - X_i for owned atoms, then to the ghosts; with the
+// reference images X of update_hourglass_cache, u_j - u_i = x_ij - X_ij for the very image j of
+// the pair
 void PairCSPMSolid::update_displacements()
 {
   double **x = atom->x;
@@ -1048,11 +1064,59 @@ void PairCSPMSolid::update_displacements()
   comm->forward_comm(this, 3);
 }
 
-// reference neighbours of owned atom i (cached for pass 2) and its least-squares map H_i of the
-// relative displacements
-void PairCSPMSolid::fit_hourglass_map(int i)
+// Keeps the reference pairs and M_i^{-1} of every owned atom equal to what the current
+// neighbour list, bonds and reference positions give: all of them after a neighbour-list build
+// (or a bond-flag rebuild or a change of the periodic box, which moves the ghost images), else
+// only the atoms with a bond broken since.
+void PairCSPMSolid::update_hourglass_cache()
 {
-  double **x = atom->x;
+  const int nlocal = atom->nlocal;
+  const int inum = list->inum;
+  const int *ilist = list->ilist;
+  const int *type = atom->type;
+  const double box[6] = {domain->xperiodic ? domain->xprd : 0.0, domain->yperiodic ? domain->yprd : 0.0,
+                         domain->zperiodic ? domain->zprd : 0.0, domain->xy, domain->xz, domain->yz};
+  bool same_box = true;
+  for (int k = 0; k < 6; k++) same_box = same_box && box[k] == hourglass_cache_box[k];
+  if (hourglass_cache_valid && hourglass_cache_build == neighbor->ncalls && same_box &&
+      static_cast<int>(hourglass_stale.size()) == nlocal) {
+    for (int ii = 0; ii < inum; ii++) {
+      const int i = ilist[ii];
+      if (!hourglass_stale[i]) continue;
+      build_hourglass_entries(i, hourglass_begin[i]);
+      hourglass_stale[i] = 0;
+    }
+    return;
+  }
+  // reference positions of the owned atoms, then of the ghost images with their periodic shift
+  double **reference = fix->reference_positions();
+  for (int i = 0; i < nlocal; i++)
+    for (int k = 0; k < 3; k++) reference_image[i][k] = reference[i][k];
+  comm_mode = CommMode::REFERENCE;
+  comm->forward_comm(this, 3);
+  const int terms = hourglass_terms(domain->dimension, hourglass_fit);
+  hourglass_pairs.clear();
+  hourglass_begin.assign(nlocal, 0);
+  hourglass_end.assign(nlocal, 0);
+  hourglass_used.assign(nlocal, 0);
+  hourglass_inverse.assign(static_cast<std::size_t>(nlocal) * terms * terms, 0.0);
+  hourglass_stale.assign(nlocal, 0);
+  for (int ii = 0; ii < inum; ii++) {
+    const int i = ilist[ii];
+    const int first = static_cast<int>(hourglass_pairs.size());
+    hourglass_begin[i] = hourglass_end[i] = first;
+    if (solid_type[type[i]]) build_hourglass_entries(i, first);
+  }
+  hourglass_cache_valid = true;
+  hourglass_cache_build = neighbor->ncalls;
+  for (int k = 0; k < 6; k++) hourglass_cache_box[k] = box[k];
+}
+
+// reference pairs of owned atom i from its neighbour list, written from index `first` of
+// hourglass_pairs (its end in a full rebuild; hourglass_begin[i] after a bond broke, where
+// fewer pairs remain), and M_i^{-1}
+void PairCSPMSolid::build_hourglass_entries(int i, int first)
+{
   int *type = atom->type;
   const int dim = domain->dimension;
   const double support_sq = kernel.support_radius() * kernel.support_radius();
@@ -1060,39 +1124,71 @@ void PairCSPMSolid::fit_hourglass_map(int i)
   const int *jlist = list->firstneigh[i];
   const int jnum = list->numneigh[i];
   const char *bonded = bond_slots(i);
-  const double *u_i = displacement[i];
-  HourglassFitter fitter(dim, hourglass_fit);
+  const double *X_i = reference_image[i];
+  const double v0_i = reference_volume(i);
+  const bool append = first == static_cast<int>(hourglass_pairs.size());
+  const int limit = hourglass_end[i];
+  HourglassMoments moments(dim, hourglass_fit);
+  int n = first;
   for (int jj = 0; jj < jnum; jj++) {
     const int j = jlist[jj] & NEIGHMASK;
     if (!solid_type[type[j]]) continue;
     if (bonded && !bonded[jj]) continue;
-    const double *u_j = displacement[j];
-    const double u_rel[3] = {u_j[0] - u_i[0], u_j[1] - u_i[1], u_j[2] - u_i[2]};
-    const double X[3] = {(x[j][0] - x[i][0]) - u_rel[0], (x[j][1] - x[i][1]) - u_rel[1],
-                         (x[j][2] - x[i][2]) - u_rel[2]};
+    const double *X_j = reference_image[j];
+    const double X[3] = {X_j[0] - X_i[0], X_j[1] - X_i[1], X_j[2] - X_i[2]};
     const double r0_sq = X[0] * X[0] + X[1] * X[1] + X[2] * X[2];
     if (r0_sq >= support_sq || r0_sq == 0.0) continue;
     const double w = kernel.value(std::sqrt(r0_sq));
-    hourglass_pairs.push_back({j, jj, w, {X[0], X[1], X[2]}});
+    const HourglassPair pair = {j, jj, reference_volume(j) * w, v0_i * w,
+                                {X[0] * inv_h, X[1] * inv_h, X[2] * inv_h}};
+    if (append) {
+      hourglass_pairs.push_back(pair);
+    } else {
+      if (n >= limit) error->one(FLERR, "{}: internal error, hourglass pairs of atom {} grew", kStyle, atom->tag[i]);
+      hourglass_pairs[n] = pair;
+    }
+    n++;
     double q[kMaxHourglassTerms];
     hourglass_basis(X, inv_h, dim, hourglass_fit, q);
-    fitter.add(q, u_rel, reference_volume(j) * w);
+    moments.add(q, pair.weight_ij);
   }
-  hourglass_end[i] = static_cast<int>(hourglass_pairs.size());
-  fitter.solve(hourglass_map[i]);
+  hourglass_end[i] = n;
+  const int terms = moments.terms();
+  hourglass_used[i] = moments.invert(hourglass_inverse.data() + static_cast<std::size_t>(i) * terms * terms);
 }
 
-// f_i += sum_j [k_i w_ij e_ij - k_j w_ji e_ji]; Phi_i = k_i/2 sum_j w_ij |e_ij|^2
+// the least-squares map H_i of the relative displacements of owned atom i: N_i from this step's
+// displacements, M_i^{-1} from the cache
+template <int DIM, int TERMS>
+void PairCSPMSolid::fit_hourglass_map(int i)
+{
+  const double *u_i = displacement[i];
+  double N[3][kMaxHourglassTerms] = {};
+  const HourglassPair *last = hourglass_pairs.data() + hourglass_end[i];
+  for (const HourglassPair *pair = hourglass_pairs.data() + hourglass_begin[i]; pair != last; ++pair) {
+    const double *u_j = displacement[pair->j];
+    double u_rel[3];
+    for (int k = 0; k < DIM; k++) u_rel[k] = u_j[k] - u_i[k];
+    double q[kMaxHourglassTerms];
+    hourglass_basis_of_scaled<DIM, TERMS>(pair->scaled, q);
+    for (int a = 0; a < TERMS; a++) {
+      const double wq = pair->weight_ij * q[a];
+      for (int k = 0; k < DIM; k++) N[k][a] += wq * u_rel[k];
+    }
+  }
+  hourglass_map_from_inverse(N, hourglass_inverse.data() + static_cast<std::size_t>(i) * TERMS * TERMS,
+                             TERMS, hourglass_used[i], DIM, hourglass_map[i]);
+}
+
+// f_i += sum_j [k_i w_ij e_ij - k_j w_ji e_ji]; Phi_i = k_i/2 sum_j w_ij |e_ij|^2. In 2D the z
+// components (u_z = 0, so e_z = 0) are not formed.
+template <int DIM, int TERMS>
 void PairCSPMSolid::add_hourglass_forces(int i, const char *bonded, double *force)
 {
-  const int dim = domain->dimension;
-  const double inv_h = 1.0 / kernel.smoothing_length();
-  const int terms = hourglass_terms(dim, hourglass_fit);
   const double *u_i = displacement[i];
   const double *map_i = hourglass_map[i];
   const bool active_i = map_i[kHourglassActive] != 0.0;
   const double k_i = hourglass_stiffness[i];
-  const double v0_i = reference_volume(i);
   double energy = 0.0;
   double sum[3] = {0.0, 0.0, 0.0};
   const HourglassPair *last = hourglass_pairs.data() + hourglass_end[i];
@@ -1101,30 +1197,39 @@ void PairCSPMSolid::add_hourglass_forces(int i, const char *bonded, double *forc
     const int j = pair->j;
     const double *map_j = hourglass_map[j];
     const double *u_j = displacement[j];
-    const double u_ij[3] = {u_j[0] - u_i[0], u_j[1] - u_i[1], u_j[2] - u_i[2]};
-    const double u_ji[3] = {-u_ij[0], -u_ij[1], -u_ij[2]};
-    const double *X_ij = pair->reference;
-    const double X_ji[3] = {-X_ij[0], -X_ij[1], -X_ij[2]};
+    double u_ij[3];
+    for (int k = 0; k < DIM; k++) u_ij[k] = u_j[k] - u_i[k];
+    // q(X_ji) = q(-X_ij): the linear terms change sign, the products do not
+    double q_ij[kMaxHourglassTerms], q_ji[kMaxHourglassTerms];
+    hourglass_basis_of_scaled<DIM, TERMS>(pair->scaled, q_ij);
+    for (int a = 0; a < TERMS; a++) q_ji[a] = a < DIM ? -q_ij[a] : q_ij[a];
     // the pair term is written so that the owner of j evaluates exactly its negative
     double term_i[3] = {0.0, 0.0, 0.0}, term_j[3] = {0.0, 0.0, 0.0};
     if (active_i) {
-      double q[kMaxHourglassTerms], e[3];
-      hourglass_basis(X_ij, inv_h, dim, hourglass_fit, q);
-      hourglass_residual(map_i, terms, q, u_ij, e);
-      const double kw = k_i * (reference_volume(j) * pair->kernel_value);
-      for (int k = 0; k < 3; k++) term_i[k] = kw * e[k];
-      energy += 0.5 * kw * (e[0] * e[0] + e[1] * e[1] + e[2] * e[2]);
+      const double kw = k_i * pair->weight_ij;
+      double e_sq = 0.0;
+      for (int k = 0; k < DIM; k++) {
+        const double *row = map_i + k * kMaxHourglassTerms;
+        double predicted = 0.0;
+        for (int a = 0; a < TERMS; a++) predicted += row[a] * q_ij[a];
+        const double e = u_ij[k] - predicted;
+        term_i[k] = kw * e;
+        e_sq += e * e;
+      }
+      energy += 0.5 * kw * e_sq;
     }
     if (map_j[kHourglassActive] != 0.0) {
-      double q[kMaxHourglassTerms], e[3];
-      hourglass_basis(X_ji, inv_h, dim, hourglass_fit, q);
-      hourglass_residual(map_j, terms, q, u_ji, e);
-      const double kw = hourglass_stiffness[j] * (v0_i * pair->kernel_value);
-      for (int k = 0; k < 3; k++) term_j[k] = kw * e[k];
+      const double kw = hourglass_stiffness[j] * pair->weight_ji;
+      for (int k = 0; k < DIM; k++) {
+        const double *row = map_j + k * kMaxHourglassTerms;
+        double predicted = 0.0;
+        for (int a = 0; a < TERMS; a++) predicted += row[a] * q_ji[a];
+        term_j[k] = kw * (-u_ij[k] - predicted);
+      }
     }
-    for (int k = 0; k < 3; k++) sum[k] += term_i[k] - term_j[k];
+    for (int k = 0; k < DIM; k++) sum[k] += term_i[k] - term_j[k];
   }
-  for (int k = 0; k < 3; k++) force[k] += sum[k];
+  for (int k = 0; k < DIM; k++) force[k] += sum[k];
   hourglass_energy_of[i] = energy;
 }
 
@@ -1184,6 +1289,7 @@ void PairCSPMSolid::rebuild_bond_flags()
   bond_offset[nlocal] = total;
   bond_flag.assign(total, 0);
   bond_length.assign(total, 0.0);
+  hourglass_cache_valid = false;
   for (int i = 0; i < nlocal; i++) {
     if (!solid_type[type[i]]) continue;
     const int *jlist = list->firstneigh[i];
@@ -1285,7 +1391,7 @@ void PairCSPMSolid::fragment_labels(double *labels_out)
    forward communication
 ------------------------------------------------------------------------------------------------ */
 
-int PairCSPMSolid::pack_forward_comm(int n, int *list_send, double *buf, int /*pbc_flag*/, int * /*pbc*/)
+int PairCSPMSolid::pack_forward_comm(int n, int *list_send, double *buf, int pbc_flag, int *pbc)
 {
   int m = 0;
   if (comm_mode == CommMode::VOLUME_DENSITY) {
@@ -1297,6 +1403,20 @@ int PairCSPMSolid::pack_forward_comm(int n, int *list_send, double *buf, int /*p
   } else if (comm_mode == CommMode::DISPLACEMENT) {
     for (int k = 0; k < n; k++)
       for (int c = 0; c < 3; c++) buf[m++] = displacement[list_send[k]][c];
+  } else if (comm_mode == CommMode::REFERENCE) {
+    // the periodic shift of the image, as LAMMPS shifts the positions of ghosts
+    double shift[3] = {0.0, 0.0, 0.0};
+    if (pbc_flag && !domain->triclinic) {
+      shift[0] = pbc[0] * domain->xprd;
+      shift[1] = pbc[1] * domain->yprd;
+      shift[2] = pbc[2] * domain->zprd;
+    } else if (pbc_flag) {
+      shift[0] = pbc[0] * domain->xprd + pbc[5] * domain->xy + pbc[4] * domain->xz;
+      shift[1] = pbc[1] * domain->yprd + pbc[3] * domain->yz;
+      shift[2] = pbc[2] * domain->zprd;
+    }
+    for (int k = 0; k < n; k++)
+      for (int c = 0; c < 3; c++) buf[m++] = reference_image[list_send[k]][c] + shift[c];
   } else {
     double **stress = fix->deviatoric_stress();
     const double *damage = fix->damage();
@@ -1328,6 +1448,9 @@ void PairCSPMSolid::unpack_forward_comm(int n, int first, double *buf)
   } else if (comm_mode == CommMode::DISPLACEMENT) {
     for (int i = first; i < last; i++)
       for (int c = 0; c < 3; c++) displacement[i][c] = buf[m++];
+  } else if (comm_mode == CommMode::REFERENCE) {
+    for (int i = first; i < last; i++)
+      for (int c = 0; c < 3; c++) reference_image[i][c] = buf[m++];
   } else {
     double **stress = fix->deviatoric_stress();
     double *damage = fix->damage();
@@ -1439,11 +1562,11 @@ void PairCSPMSolid::read_restart(FILE *fp)
 }
 
 // Per-atom work arrays plus the per-neighbour caches (kernel values, bond flags and break
-// lengths, hourglass reference pairs), counted at their allocated capacity.
+// lengths, hourglass reference pairs and inverses), counted at their allocated capacity.
 double PairCSPMSolid::memory_usage()
 {
   double bytes = static_cast<double>(nmax_alloc) *
-      (4 * 6 + 9 + 5 + 3 + kHourglassMapValues + 2) * sizeof(double);
+      (4 * 6 + 9 + 5 + 3 + 3 + kHourglassMapValues + 2) * sizeof(double);
   const NeighbourKernels &nk = neighbour_kernels;
   bytes += static_cast<double>(nk.j.capacity() + nk.slot.capacity()) * sizeof(int) +
       static_cast<double>(nk.r.capacity() + nk.w.capacity() + nk.dw_over_r.capacity()) *
@@ -1453,7 +1576,10 @@ double PairCSPMSolid::memory_usage()
                                hourglass_end.capacity()) * sizeof(int);
   bytes += static_cast<double>(bond_flag.capacity()) * sizeof(char) +
       static_cast<double>(bond_length.capacity()) * sizeof(double) +
-      static_cast<double>(hourglass_pairs.capacity()) * sizeof(HourglassPair);
+      static_cast<double>(hourglass_pairs.capacity()) * sizeof(HourglassPair) +
+      static_cast<double>(hourglass_inverse.capacity()) * sizeof(double) +
+      static_cast<double>(hourglass_used.capacity()) * sizeof(int) +
+      static_cast<double>(hourglass_stale.capacity()) * sizeof(char);
   return bytes;
 }
 

@@ -89,7 +89,7 @@ class PairCSPMSolid : public LAMMPS_NS::Pair {
   void fragment_labels(double *labels_out);
 
  private:
-  enum class CommMode { VOLUME_DENSITY, DENSITY, STATE, FRAGMENT, DISPLACEMENT };
+  enum class CommMode { VOLUME_DENSITY, DENSITY, STATE, FRAGMENT, DISPLACEMENT, REFERENCE };
   enum class DamageGrowth { INSTANT, RATE };
   enum class BondBreak { ANY, OPENING };
 
@@ -176,15 +176,28 @@ class PairCSPMSolid : public LAMMPS_NS::Pair {
   std::vector<int> kernels_begin, kernels_end;    // per owned atom
 
   // reference neighbours of each owned atom for the hourglass control: |X_ij| < support, solid,
-  // bonded; reference vector X_ij = X_j - X_i and weight w_ij = V0_j W(|X_ij|)
+  // bonded; scaled reference vector p_ij = X_ij / h and weights w_ij = V0_j W(|X_ij|),
+  // w_ji = V0_i W(|X_ij|). With M_i^{-1} (hourglass_inverse) they depend on the reference
+  // positions, the masses and the bonds only, so they are kept (derived data, never stored in a
+  // restart) and rebuilt after each neighbour-list build (atoms are renumbered only then), when
+  // the bond flags are rebuilt or the periodic box changes, and per atom once one of its bonds
+  // has broken: update_hourglass_cache
   struct HourglassPair {
     int j;
     int slot;              // index in the neighbour list of i (bond flags)
-    double kernel_value;   // W(|X_ij|); w_ij = V0_j W, w_ji = V0_i W
-    double reference[3];   // X_ij
+    double weight_ij;      // w_ij = V0_j W(|X_ij|)
+    double weight_ji;      // w_ji = V0_i W(|X_ij|)
+    double scaled[3];      // p_ij = X_ij / h
   };
   std::vector<HourglassPair> hourglass_pairs;
   std::vector<int> hourglass_begin, hourglass_end;    // per owned atom
+  std::vector<double> hourglass_inverse;    // M_i^{-1} per owned atom, terms x terms
+  std::vector<int> hourglass_used;          // terms of the fit of i (0: singular, inactive)
+  std::vector<char> hourglass_stale;        // per owned atom: a bond broke, rebuild its entries
+  bool hourglass_cache_valid = false;       // false: rebuild every atom's entries
+  LAMMPS_NS::bigint hourglass_cache_build = -1;    // neighbor->ncalls of the cached entries
+  double hourglass_cache_box[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};    // periodic lengths, tilts
+  double **reference_image = nullptr;       // X of owned atoms and ghost images (periodic shift)
 
   FixCSPMSolid *fix = nullptr;
   CommMode comm_mode = CommMode::STATE;
@@ -203,8 +216,11 @@ class PairCSPMSolid : public LAMMPS_NS::Pair {
   void prepare_stress();
   template <int DIM> void pass_forces(bool advance);
   void update_displacements();
-  void fit_hourglass_map(int i);
-  void add_hourglass_forces(int i, const char *bonded, double *force);
+  void update_hourglass_cache();
+  void build_hourglass_entries(int i, int first);
+  // TERMS: hourglass_terms(DIM, hourglass_fit), known at compile time
+  template <int DIM, int TERMS> void fit_hourglass_map(int i);
+  template <int DIM, int TERMS> void add_hourglass_forces(int i, const char *bonded, double *force);
   double reference_volume(int i) const;
   double atom_mass(int i) const;
   // f^n of the artificial stress, f = W(r)/W(dx): repeated products for integer n (Gray's 4)

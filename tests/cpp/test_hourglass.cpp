@@ -6,7 +6,10 @@
 //  * the forces f_i = sum_j [k_i w_ij e_ij - k_j w_ji e_ji] are minus the gradient of the
 //    penalty energy Phi (central finite differences), sum to zero (linear momentum) and have
 //    zero total torque (angular momentum) for a random non-affine configuration;
-//  * Phi is unchanged by a rigid rotation of the current configuration.
+//  * Phi is unchanged by a rigid rotation of the current configuration;
+//  * the cached form (HourglassMoments::invert once, hourglass_map_from_inverse per step, with
+//    hourglass_basis_of_scaled) gives the map of HourglassFitter::solve to round-off, with the
+//    same quadratic -> linear fallback and inactive flag.
 // Prints "N passed, N failed" last; exit code 1 on any failure.
 
 #include "hourglass_control.h"
@@ -255,6 +258,104 @@ void test_singular_neighbourhood()
   const int active = fitter.solve(map);
   check(active == 0 && map[kHourglassActive] == 0.0, "singular neighbourhood -> inactive", map[kHourglassActive]);
 }
+// the map of the cached inverse against HourglassFitter::solve on the same neighbourhoods
+double cached_map_difference(int dim, HourglassFit fit, const std::vector<Vec> &reference,
+                             const std::vector<Vec> &x, double support, const QuinticKernel &kernel,
+                             int *flags_differ)
+{
+  const double inv_h = 1.0 / kernel.smoothing_length();
+  const int n = static_cast<int>(reference.size());
+  double worst = 0.0;
+  *flags_differ = 0;
+  for (int i = 0; i < n; i++) {
+    HourglassFitter fitter(dim, fit);
+    HourglassMoments moments(dim, fit);
+    double N[3][kMaxHourglassTerms] = {};
+    for (int j = 0; j < n; j++) {
+      if (i == j) continue;
+      double X[3], u[3], p[3];
+      for (int k = 0; k < 3; k++) {
+        X[k] = reference[j].v[k] - reference[i].v[k];
+        u[k] = (x[j].v[k] - reference[j].v[k]) - (x[i].v[k] - reference[i].v[k]);
+        p[k] = X[k] * inv_h;
+      }
+      const double r = std::sqrt(X[0] * X[0] + X[1] * X[1] + X[2] * X[2]);
+      if (r >= support) continue;
+      const double w = kernel.value(r);
+      double q[kMaxHourglassTerms], q_scaled[kMaxHourglassTerms];
+      hourglass_basis(X, inv_h, dim, fit, q);
+      if (dim == 2 && fit == HourglassFit::LINEAR) hourglass_basis_of_scaled<2, 2>(p, q_scaled);
+      else if (dim == 2) hourglass_basis_of_scaled<2, 5>(p, q_scaled);
+      else if (fit == HourglassFit::LINEAR) hourglass_basis_of_scaled<3, 3>(p, q_scaled);
+      else hourglass_basis_of_scaled<3, 9>(p, q_scaled);
+      for (int a = 0; a < fitter.terms(); a++)
+        if (q[a] != q_scaled[a]) *flags_differ = 1;
+      fitter.add(q, u, w);
+      moments.add(q, w);
+      for (int a = 0; a < moments.terms(); a++)
+        for (int k = 0; k < 3; k++) N[k][a] += w * q[a] * u[k];
+    }
+    double direct[kHourglassMapValues], cached[kHourglassMapValues];
+    double inverse[kMaxHourglassTerms * kMaxHourglassTerms];
+    const int active = fitter.solve(direct);
+    const int used = moments.invert(inverse);
+    const int cached_active = hourglass_map_from_inverse(N, inverse, moments.terms(), used, 3, cached);
+    if (active != cached_active) *flags_differ = 1;
+    double scale = 0.0, diff = 0.0;
+    for (int k = 0; k < kHourglassMapValues; k++) {
+      scale = std::fmax(scale, std::fabs(direct[k]));
+      diff = std::fmax(diff, std::fabs(direct[k] - cached[k]));
+    }
+    if (scale > 0.0) worst = std::fmax(worst, diff / scale);
+  }
+  return worst;
+}
+
+void test_cached_inverse(int dim, HourglassFit fit, std::mt19937 &rng)
+{
+  const double dx = 0.01;
+  const int n = dim == 2 ? 9 : 5;
+  QuinticKernel kernel;
+  kernel.set(1.2 * dx, dim);
+  const std::vector<Vec> reference = lattice(dim, n, dx, 0.2, rng);
+  std::normal_distribution<double> normal(0.0, 0.05 * dx);
+  std::vector<Vec> x = reference;
+  for (auto &pt : x)
+    for (int k = 0; k < dim; k++) pt.v[k] += normal(rng);
+  int differ = 0;
+  const double worst = cached_map_difference(dim, fit, reference, x, kernel.support_radius(), kernel, &differ);
+  char what[160];
+  std::snprintf(what, sizeof what, "%dD %s fit: cached inverse gives the solved map to 1e-12, same flags",
+                dim, fit == HourglassFit::LINEAR ? "linear" : "quadratic");
+  check(worst < 1e-12 && differ == 0, what, worst);
+}
+
+void test_cached_fallback()
+{
+  // four neighbours on the axes: q = (x, y, x^2, xy, y^2) never sees xy, the quadratic 2D
+  // moment matrix is singular and both forms fall back to the linear fit
+  HourglassFitter fitter(2, HourglassFit::QUADRATIC);
+  HourglassMoments moments(2, HourglassFit::QUADRATIC);
+  double N[3][kMaxHourglassTerms] = {};
+  const double points[4][2] = {{1.0, 0.0}, {-1.0, 0.0}, {0.0, 1.0}, {0.0, -1.0}};
+  for (const auto &pt : points) {
+    const double X[3] = {pt[0], pt[1], 0.0};
+    const double u[3] = {0.01 * pt[0] + 0.02 * pt[1], -0.03 * pt[0], 0.0};
+    double q[kMaxHourglassTerms];
+    hourglass_basis(X, 1.0, 2, HourglassFit::QUADRATIC, q);
+    fitter.add(q, u, 1.0);
+    moments.add(q, 1.0);
+    for (int a = 0; a < 5; a++)
+      for (int k = 0; k < 3; k++) N[k][a] += q[a] * u[k];
+  }
+  double direct[kHourglassMapValues], cached[kHourglassMapValues], inverse[25];
+  const int active = fitter.solve(direct);
+  const int used = moments.invert(inverse);
+  hourglass_map_from_inverse(N, inverse, 5, used, 3, cached);
+  double diff = 0.0;
+  for (int k = 0; k < kHourglassMapValues; k++) diff = std::fmax(diff, std::fabs(direct[k] - cached[k]));
+  check(active == 1 && used == 2 && diff < 1e-15, "quadratic -> linear fallback alike in the cached form", diff);
+}
 }    // namespace
 
 int main()
@@ -263,6 +364,9 @@ int main()
   for (int dim : {2, 3})
     for (HourglassFit fit : {HourglassFit::LINEAR, HourglassFit::QUADRATIC}) test_dimension(dim, fit, rng);
   test_singular_neighbourhood();
+  for (int dim : {2, 3})
+    for (HourglassFit fit : {HourglassFit::LINEAR, HourglassFit::QUADRATIC}) test_cached_inverse(dim, fit, rng);
+  test_cached_fallback();
   std::printf("%d passed, %d failed\n", passed, failed);
   return failed == 0 ? 0 : 1;
 }
