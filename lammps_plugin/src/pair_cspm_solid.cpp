@@ -630,6 +630,8 @@ void PairCSPMSolid::pass_gradients(const double *density, bool advance)
   std::size_t slots = 0;
   for (int ii = 0; ii < inum; ii++) slots += numneigh[ilist[ii]];
   neighbour_kernels.grow(slots);
+  if (SECOND_ORDER) neighbour_kernels.grow_gradient_weights(slots, DIM);
+  double *const cached_g = SECOND_ORDER ? neighbour_kernels.gradient_weight.data() : nullptr;
   int *const cached_j = neighbour_kernels.j.data();
   int *const cached_slot = neighbour_kernels.slot.data();
   double *const cached_r = neighbour_kernels.r.data();
@@ -715,6 +717,7 @@ void PairCSPMSolid::pass_gradients(const double *density, bool advance)
                              DIM == 3 ? (xj[2] - xi[2]) * inv_h : 0.0};
         double g[3];
         quadratic_weight(rows, DIM, p, volume[j] * cached_w[e] * inv_h, g);
+        for (int a = 0; a < DIM; a++) cached_g[DIM * e + a] = g[a];
         double dv[3] = {vj[0] - vi[0], vj[1] - vi[1], 0.0};
         if (DIM == 3) dv[2] = vj[2] - vi[2];
         for (int a = 0; a < DIM; a++)
@@ -767,6 +770,7 @@ void PairCSPMSolid::prepare_stress()
   double **stress = fix->deviatoric_stress();
   const double *damage = fix->damage();
   const int dim = domain->dimension;
+  if (artstress_eps > 0.0) artificial_nonzero.assign(nall, 0);
   for (int i = 0; i < nall; i++) {
     if (!solid_type[type[i]]) continue;
     const double p = materials[type[i]].pressure(rho[i]);
@@ -784,8 +788,11 @@ void PairCSPMSolid::prepare_stress()
       for (int a = 0; a < 3; a++)
         for (int b = 0; b < 3; b++) out[3 * a + b] = S[a][0] * M[0][b] + S[a][1] * M[1][b] + S[a][2] * M[2][b];
     }
-    if (artstress_eps > 0.0)
+    if (artstress_eps > 0.0) {
       artificial_stress(sigma, rho[i], artstress_eps, artstress_principal, dim, artificial[i]);
+      for (int k = 0; k < 6; k++)
+        if (artificial[i][k] != 0.0) artificial_nonzero[i] = 1;
+    }
     if (hourglass_coeff > 0.0) {
       const double h = kernel.smoothing_length();
       hourglass_stiffness[i] = hourglass_coeff * materials[type[i]].youngs_modulus * (1.0 - damage[i]) *
@@ -833,6 +840,8 @@ void PairCSPMSolid::pass_forces(bool advance)
   const double *const cached_r = neighbour_kernels.r.data();
   const double *const cached_w = neighbour_kernels.w.data();
   const double *const cached_dw_over_r = neighbour_kernels.dw_over_r.data();
+  const double *const cached_g = neighbour_kernels.gradient_weight.data();    // cspm2
+  const char *const art_nonzero = with_artstress ? artificial_nonzero.data() : nullptr;
   // members copied to locals: the stores into the bond flags could otherwise alias them
   const Correction corr = correction;
   const double *const mass = mass_of;
@@ -850,6 +859,7 @@ void PairCSPMSolid::pass_forces(bool advance)
     const double *sigma_i = total_stress[i];
     const double *sc_i = sc[i];
     const double *art_i = artificial[i];
+    const bool art_nonzero_i = with_artstress && art_nonzero[i];
     const double *xi = x0 + 3 * i;
     const double *vi = vest0 + 3 * i;
     const double rho_i = rho[i];
@@ -940,11 +950,11 @@ void PairCSPMSolid::pass_forces(bool advance)
       const double mj = mass[j];
       const double rho_j = rho[j];
       if (corr == Correction::CSPM2) {
-        // g_ij with the rows of i, g_ji with the rows of j (p_ji = -p_ij)
-        const double p_ij[3] = {-d[0] * inv_h, -d[1] * inv_h, -d[2] * inv_h};
+        // g_ij with the rows of i (from pass 1: intact there, as it is here), g_ji with the rows
+        // of j (p_ji = -p_ij)
         const double p_ji[3] = {d[0] * inv_h, d[1] * inv_h, d[2] * inv_h};
-        double g_ij[3], g_ji[3];
-        quadratic_weight(quadratic_rows[i], DIM, p_ij, volume_of[j] * cached_w[e] * inv_h, g_ij);
+        double g_ij[3] = {0.0, 0.0, 0.0}, g_ji[3];
+        for (int a = 0; a < DIM; a++) g_ij[a] = cached_g[DIM * e + a];
         const double *sigma_j = total_stress[j];
         double s_g_i[3], s_g_j[3];
         if (difference_form) {
@@ -984,9 +994,11 @@ void PairCSPMSolid::pass_forces(bool advance)
         }
       }
 
-      // dissipative and stabilising terms act on the pair gradient G_ij
+      // dissipative and stabilising terms act on the pair gradient G_ij; the artificial stress
+      // only where R_i or R_j is nonzero (else (R_i + R_j) f^n adds nothing: no pow)
       const bool viscous_pair = viscous && dvdx < 0.0;
-      if (!viscous_pair && !with_artstress) continue;
+      const bool art_pair = with_artstress && (art_nonzero_i || art_nonzero[j]);
+      if (!viscous_pair && !art_pair) continue;
       double T[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
       if (viscous_pair) {
         const double rsq = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
@@ -999,22 +1011,23 @@ void PairCSPMSolid::pass_forces(bool advance)
         T[ZZ] -= visc;
         if (-phi > phi_max) phi_max = -phi;
       }
-      if (with_artstress) {
+      if (art_pair) {
         const double *art_j = artificial[j];
         const double fn = artstress_factor(cached_w[e] * inv_w_dx);
         for (int k = 0; k < 6; k++) T[k] += (art_i[k] + art_j[k]) * fn;
       }
-      double gpair[3];
+      // in 2D T, A^{-1} and the gradient are in-plane: their z parts are not formed
+      double gpair[3] = {0.0, 0.0, 0.0};
       if (corr == Correction::CSPM) {
         double gi[3], gj[3];
-        sym_apply(ainv_i, grad, gi);
-        sym_apply(ainv[j], grad, gj);
-        for (int k = 0; k < 3; k++) gpair[k] = 0.5 * (gi[k] + gj[k]);
+        sym_apply_in<DIM>(ainv_i, grad, gi);
+        sym_apply_in<DIM>(ainv[j], grad, gj);
+        for (int k = 0; k < DIM; k++) gpair[k] = 0.5 * (gi[k] + gj[k]);
       } else {
-        for (int k = 0; k < 3; k++) gpair[k] = grad[k];
+        for (int k = 0; k < DIM; k++) gpair[k] = grad[k];
       }
       double tg[3];
-      sym_apply(T, gpair, tg);
+      sym_apply_in<DIM>(T, gpair, tg);
       for (int k = 0; k < DIM; k++) acc[k] += mj * tg[k];
     }
     const double mi = mass[i];
@@ -1569,12 +1582,12 @@ double PairCSPMSolid::memory_usage()
       (4 * 6 + 9 + 5 + 3 + 3 + kHourglassMapValues + 2) * sizeof(double);
   const NeighbourKernels &nk = neighbour_kernels;
   bytes += static_cast<double>(nk.j.capacity() + nk.slot.capacity()) * sizeof(int) +
-      static_cast<double>(nk.r.capacity() + nk.w.capacity() + nk.dw_over_r.capacity()) *
-          sizeof(double);
+      static_cast<double>(nk.r.capacity() + nk.w.capacity() + nk.dw_over_r.capacity() +
+                          nk.gradient_weight.capacity()) * sizeof(double);
   bytes += static_cast<double>(kernels_begin.capacity() + kernels_end.capacity() +
                                bond_offset.capacity() + hourglass_begin.capacity() +
                                hourglass_end.capacity()) * sizeof(int);
-  bytes += static_cast<double>(bond_flag.capacity()) * sizeof(char) +
+  bytes += static_cast<double>(bond_flag.capacity() + artificial_nonzero.capacity()) * sizeof(char) +
       static_cast<double>(bond_length.capacity()) * sizeof(double) +
       static_cast<double>(hourglass_pairs.capacity()) * sizeof(HourglassPair) +
       static_cast<double>(hourglass_inverse.capacity()) * sizeof(double) +

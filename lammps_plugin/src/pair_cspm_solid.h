@@ -141,6 +141,7 @@ class PairCSPMSolid : public LAMMPS_NS::Pair {
   double **total_stress = nullptr;          // sigma_i = s_i - p_i I, 6 comps
   double **stress_correction = nullptr;     // sigma_i A_i^{-1}, 3x3 row-major
   double **artificial = nullptr;            // R_i, 6 comps
+  std::vector<char> artificial_nonzero;     // R_i != 0 (some principal stress tensile), local + ghost
   double **stress_rate = nullptr;           // ds_i/dt, 6 comps (local)
   double *volume_density = nullptr;         // density used for V_j in pass 1
   double *reinit_density = nullptr;         // new density from re-initialisation (local)
@@ -155,13 +156,15 @@ class PairCSPMSolid : public LAMMPS_NS::Pair {
   // solid neighbours inside the support of each owned atom, with the kernel evaluated once per
   // step in pass 1 and reused by pass 2 (positions do not change between the passes); one
   // array per quantity (the kernel is evaluated over a contiguous run of r), they only grow,
-  // kernels_begin/end delimit each atom's entries of this step
+  // kernels_begin/end delimit each atom's entries of this step. With cspm2 also the weights
+  // g_ij of pass 1 (the rows of i do not change before pass 2), DIM per entry, for intact pairs
   struct NeighbourKernels {
     std::vector<int> j;                // neighbour index (owned or ghost)
     std::vector<int> slot;             // index in the neighbour list of i (bond flags)
     std::vector<double> r;             // r_ij
     std::vector<double> w;             // W(r_ij)
     std::vector<double> dw_over_r;     // W'(r_ij) / r_ij
+    std::vector<double> gradient_weight;    // cspm2: g_ij (DIM per entry)
     void grow(std::size_t n)
     {
       if (j.size() >= n) return;
@@ -170,6 +173,10 @@ class PairCSPMSolid : public LAMMPS_NS::Pair {
       r.resize(n);
       w.resize(n);
       dw_over_r.resize(n);
+    }
+    void grow_gradient_weights(std::size_t n, int dim)
+    {
+      if (gradient_weight.size() < n * dim) gradient_weight.resize(n * dim);
     }
   };
   NeighbourKernels neighbour_kernels;

@@ -39,6 +39,21 @@ inline void sym_apply(const double s[6], const double x[3], double y[3])
   y[2] = s[XZ] * x[0] + s[YZ] * x[1] + s[ZZ] * x[2];
 }
 
+// y = S x in DIM dimensions: DIM = 3 is sym_apply; DIM = 2 forms y_x, y_y only, for the
+// in-plane tensors and vectors of a 2D run (S_xz = S_yz = 0, x_z = 0), where y_z = 0 and the
+// terms left out are zero
+template <int DIM>
+inline void sym_apply_in(const double s[6], const double x[3], double y[3])
+{
+  if (DIM == 3) {
+    sym_apply(s, x, y);
+    return;
+  }
+  y[0] = s[XX] * x[0] + s[XY] * x[1];
+  y[1] = s[XY] * x[0] + s[YY] * x[1];
+  y[2] = 0.0;
+}
+
 // double contraction S:S
 inline double sym_double_dot(const double s[6])
 {
