@@ -55,12 +55,15 @@ inline void quadratic_basis(const double p[3], int dimension, double q[kMaxQuadr
 // Gauss-Jordan with partial pivoting; M is n x n (row-major, leading dimension
 // kMaxQuadraticTerms) and is not modified. X row k = x_k (for symmetric M: X = B M^{-1}). Returns
 // false if a pivot is below tol times the largest diagonal entry; the pivots and that test
-// depend on M only, so every set of right-hand sides sees the same decisions.
-template <int MAX_RHS>
+// depend on M only, so every set of right-hand sides sees the same decisions. FIXED_N and
+// FIXED_RHS > 0 give n and nrhs at compile time (the same operations, unrolled).
+template <int MAX_RHS, int FIXED_N = 0, int FIXED_RHS = 0>
 inline bool gauss_jordan_rows(const double M[kMaxQuadraticTerms][kMaxQuadraticTerms],
-                              const double B[MAX_RHS][kMaxQuadraticTerms], int n, int nrhs,
-                              double tol, double X[MAX_RHS][kMaxQuadraticTerms])
+                              const double B[MAX_RHS][kMaxQuadraticTerms], int n_given,
+                              int nrhs_given, double tol, double X[MAX_RHS][kMaxQuadraticTerms])
 {
+  const int n = FIXED_N > 0 ? FIXED_N : n_given;
+  const int nrhs = FIXED_RHS > 0 ? FIXED_RHS : nrhs_given;
   double aug[kMaxQuadraticTerms][kMaxQuadraticTerms + MAX_RHS];
   double scale = 0.0;
   for (int a = 0; a < n; a++) {
@@ -131,23 +134,35 @@ class QuadraticFit {
 
   int rows(double *out) const
   {
+    if (dim_ == 2) return rows_in<2>(out);
+    return rows_in<3>(out);
+  }
+
+  // rows() with the dimension known at compile time
+  template <int DIM>
+  int rows_in(double *out) const
+  {
+    constexpr int n = DIM == 2 ? 5 : 9;
     double M[kMaxQuadraticTerms][kMaxQuadraticTerms];
-    for (int a = 0; a < n_; a++)
-      for (int b = 0; b < n_; b++) M[a][b] = a <= b ? M_[a][b] : M_[b][a];
+    for (int a = 0; a < n; a++)
+      for (int b = 0; b < n; b++) M[a][b] = a <= b ? M_[a][b] : M_[b][a];
+    double unit[3][kMaxQuadraticTerms] = {};
+    for (int k = 0; k < DIM; k++) unit[k][k] = 1.0;
     double X[3][kMaxQuadraticTerms];
-    for (int k = 0; k < dim_ * n_; k++) out[k] = 0.0;
+    for (int k = 0; k < DIM * n; k++) out[k] = 0.0;
     constexpr double tol = 1.0e-8;
-    if (solve_first_rows(M, n_, dim_, tol, X)) {
-      for (int k = 0; k < dim_; k++)
-        for (int a = 0; a < n_; a++) out[k * n_ + a] = X[k][a];
+    // solve_first_rows, unrolled
+    if (gauss_jordan_rows<3, n, DIM>(M, unit, n, DIM, tol, X)) {
+      for (int k = 0; k < DIM; k++)
+        for (int a = 0; a < n; a++) out[k * n + a] = X[k][a];
       return 2;
     }
     // linear fallback: the leading d x d block (linear terms come first in q)
-    for (int a = 0; a < n_; a++)
-      for (int b = 0; b < n_; b++) M[a][b] = a <= b ? M_[a][b] : M_[b][a];
-    if (solve_first_rows(M, dim_, dim_, tol, X)) {
-      for (int k = 0; k < dim_; k++)
-        for (int a = 0; a < dim_; a++) out[k * n_ + a] = X[k][a];
+    for (int a = 0; a < n; a++)
+      for (int b = 0; b < n; b++) M[a][b] = a <= b ? M_[a][b] : M_[b][a];
+    if (gauss_jordan_rows<3, DIM, DIM>(M, unit, DIM, DIM, tol, X)) {
+      for (int k = 0; k < DIM; k++)
+        for (int a = 0; a < DIM; a++) out[k * n + a] = X[k][a];
       return 1;
     }
     return 0;

@@ -707,7 +707,7 @@ void PairCSPMSolid::pass_gradients(const double *density, bool advance)
       // second pass over the cached neighbours with the fitted gradient rows
       set_identity(ainv);
       double *rows = quadratic_rows[i];
-      fit.rows(rows);
+      fit.rows_in<DIM>(rows);
       for (int e = kernels_begin[i]; e < kernels_end[i]; e++) {
         const int j = cached_j[e];
         if (bonded && !bonded[cached_slot[e]]) continue;
