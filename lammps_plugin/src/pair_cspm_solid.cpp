@@ -1079,7 +1079,7 @@ void PairCSPMSolid::update_displacements()
 
 // Keeps the reference pairs and M_i^{-1} of every owned atom equal to what the current
 // neighbour list, bonds and reference positions give: all of them after a neighbour-list build
-// (or a bond-flag rebuild or a change of the periodic box, which moves the ghost images), else
+// (or a bond-flag rebuild or a change of the periodic box, which moves the periodic images), else
 // only the atoms with a bond broken since.
 void PairCSPMSolid::update_hourglass_cache()
 {
@@ -1101,10 +1101,18 @@ void PairCSPMSolid::update_hourglass_cache()
     }
     return;
   }
-  // reference positions of the owned atoms, then of the ghost images with their periodic shift
+  // reference positions X_i - (image flags) x (box) of the owned atoms, i.e. x_i - u_i: the
+  // reference position in the periodic image the atom is wrapped into now (the flags change
+  // only when atoms are wrapped, at a neighbour build), then of the ghost images with their
+  // periodic shift
   double **reference = fix->reference_positions();
-  for (int i = 0; i < nlocal; i++)
-    for (int k = 0; k < 3; k++) reference_image[i][k] = reference[i][k];
+  const imageint *image = atom->image;
+  const double origin[3] = {0.0, 0.0, 0.0};
+  for (int i = 0; i < nlocal; i++) {
+    double offset[3];
+    domain->unmap(origin, image[i], offset);
+    for (int k = 0; k < 3; k++) reference_image[i][k] = reference[i][k] - offset[k];
+  }
   comm_mode = CommMode::REFERENCE;
   comm->forward_comm(this, 3);
   const int terms = hourglass_terms(domain->dimension, hourglass_fit);

@@ -204,7 +204,7 @@ class PairCSPMSolid : public LAMMPS_NS::Pair {
   bool hourglass_cache_valid = false;       // false: rebuild every atom's entries
   LAMMPS_NS::bigint hourglass_cache_build = -1;    // neighbor->ncalls of the cached entries
   double hourglass_cache_box[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};    // periodic lengths, tilts
-  double **reference_image = nullptr;       // X of owned atoms and ghost images (periodic shift)
+  double **reference_image = nullptr;       // x - u: X in the current periodic image, owned + ghost
 
   FixCSPMSolid *fix = nullptr;
   CommMode comm_mode = CommMode::STATE;
