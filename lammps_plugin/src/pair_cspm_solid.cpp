@@ -484,6 +484,7 @@ void PairCSPMSolid::compute(int eflag, int vflag)
                                (hourglass_coeff > 0.0 ? kHourglassMapValues : 0));
 
   prepare_stress();
+  if (artstress_eps > 0.0 && artstress_integer_exponent == 0) update_reverse_slots();
   if (plane) pass_forces<2>(advance);
   else pass_forces<3>(advance);
 }
@@ -842,6 +843,13 @@ void PairCSPMSolid::pass_forces(bool advance)
   const double *const cached_dw_over_r = neighbour_kernels.dw_over_r.data();
   const double *const cached_g = neighbour_kernels.gradient_weight.data();    // cspm2
   const char *const art_nonzero = with_artstress ? artificial_nonzero.data() : nullptr;
+  // shared f^n of owned pairs (non-integer n; else the product loop costs less than the lookup)
+  const bool share_factor = with_artstress && artstress_integer_exponent == 0;
+  const int nlocal = atom->nlocal;
+  if (share_factor) std::fill(pair_factor.begin(), pair_factor.end(), -1.0);
+  const int *const slot_offset = share_factor ? neighbour_offset.data() : nullptr;
+  const int *const reverse = share_factor ? reverse_slot.data() : nullptr;
+  double *const factor_of_slot = share_factor ? pair_factor.data() : nullptr;
   // members copied to locals: the stores into the bond flags could otherwise alias them
   const Correction corr = correction;
   const double *const mass = mass_of;
@@ -1013,7 +1021,17 @@ void PairCSPMSolid::pass_forces(bool advance)
       }
       if (art_pair) {
         const double *art_j = artificial[j];
-        const double fn = artstress_factor(cached_w[e] * inv_w_dx);
+        double fn;
+        if (share_factor) {
+          // formed by an owned j before (r_ji = r_ij), else here
+          const int here = slot_offset[i] + cached_slot[e];
+          const int there = j < nlocal && reverse[here] >= 0 ? slot_offset[j] + reverse[here] : -1;
+          fn = there >= 0 ? factor_of_slot[there] : -1.0;
+          if (fn < 0.0) fn = artstress_factor(cached_w[e] * inv_w_dx);
+          factor_of_slot[here] = fn;
+        } else {
+          fn = artstress_factor(cached_w[e] * inv_w_dx);
+        }
         for (int k = 0; k < 6; k++) T[k] += (art_i[k] + art_j[k]) * fn;
       }
       // in 2D T, A^{-1} and the gradient are in-plane: their z parts are not formed
@@ -1075,6 +1093,40 @@ void PairCSPMSolid::update_displacements()
   }
   comm_mode = CommMode::DISPLACEMENT;
   comm->forward_comm(this, 3);
+}
+
+// the slot of i in the neighbour list of each owned neighbour j, after each neighbour build
+// (the lists do not change in between)
+void PairCSPMSolid::update_reverse_slots()
+{
+  const int nlocal = atom->nlocal;
+  const int *numneigh = list->numneigh;
+  int **firstneigh = list->firstneigh;
+  if (reverse_slot_build == neighbor->ncalls && static_cast<int>(neighbour_offset.size()) == nlocal + 1) return;
+  neighbour_offset.assign(nlocal + 1, 0);
+  int total = 0;
+  for (int i = 0; i < nlocal; i++) {
+    neighbour_offset[i] = total;
+    total += numneigh[i];
+  }
+  neighbour_offset[nlocal] = total;
+  reverse_slot.assign(total, -1);
+  pair_factor.assign(total, -1.0);
+  for (int i = 0; i < nlocal; i++) {
+    const int *jlist = firstneigh[i];
+    for (int jj = 0; jj < numneigh[i]; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      if (j >= nlocal || reverse_slot[neighbour_offset[i] + jj] >= 0) continue;
+      const int *klist = firstneigh[j];
+      for (int kk = 0; kk < numneigh[j]; kk++) {
+        if ((klist[kk] & NEIGHMASK) != i) continue;
+        reverse_slot[neighbour_offset[i] + jj] = kk;
+        reverse_slot[neighbour_offset[j] + kk] = jj;
+        break;
+      }
+    }
+  }
+  reverse_slot_build = neighbor->ncalls;
 }
 
 // Keeps the reference pairs and M_i^{-1} of every owned atom equal to what the current
@@ -1600,7 +1652,9 @@ double PairCSPMSolid::memory_usage()
       static_cast<double>(hourglass_pairs.capacity()) * sizeof(HourglassPair) +
       static_cast<double>(hourglass_inverse.capacity()) * sizeof(double) +
       static_cast<double>(hourglass_used.capacity()) * sizeof(int) +
-      static_cast<double>(hourglass_stale.capacity()) * sizeof(char);
+      static_cast<double>(hourglass_stale.capacity()) * sizeof(char) +
+      static_cast<double>(neighbour_offset.capacity() + reverse_slot.capacity()) * sizeof(int) +
+      static_cast<double>(pair_factor.capacity()) * sizeof(double);
   return bytes;
 }
 

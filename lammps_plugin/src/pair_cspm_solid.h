@@ -206,6 +206,16 @@ class PairCSPMSolid : public LAMMPS_NS::Pair {
   double hourglass_cache_box[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};    // periodic lengths, tilts
   double **reference_image = nullptr;       // x - u: X in the current periodic image, owned + ghost
 
+  // artificial stress with a non-integer exponent: f^n depends on r_ij only, the same from i
+  // and from j, so for a pair of owned atoms the owner processed second in pass 2 takes the
+  // pow of the first. Slots are neighbour-list positions (neighbour_offset[i] + jj);
+  // reverse_slot gives the slot of i in the list of an owned j (-1: none), rebuilt after each
+  // neighbour build; pair_factor holds this step's f^n per slot (-1: not formed)
+  std::vector<int> neighbour_offset;
+  std::vector<int> reverse_slot;
+  std::vector<double> pair_factor;
+  LAMMPS_NS::bigint reverse_slot_build = -1;    // neighbor->ncalls of reverse_slot
+
   FixCSPMSolid *fix = nullptr;
   CommMode comm_mode = CommMode::STATE;
   double dt_stable_local = 0.0;
@@ -223,6 +233,7 @@ class PairCSPMSolid : public LAMMPS_NS::Pair {
   void prepare_stress();
   template <int DIM> void pass_forces(bool advance);
   void update_displacements();
+  void update_reverse_slots();
   void update_hourglass_cache();
   void build_hourglass_entries(int i, int first);
   // TERMS: hourglass_terms(DIM, hourglass_fit), known at compile time
