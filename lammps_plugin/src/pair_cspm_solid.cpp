@@ -72,6 +72,7 @@ PairCSPMSolid::~PairCSPMSolid()
   memory->destroy(hourglass_map);
   memory->destroy(hourglass_stiffness);
   memory->destroy(hourglass_energy_of);
+  memory->destroy(reference_image);
 }
 
 void PairCSPMSolid::allocate()
@@ -379,6 +380,7 @@ void PairCSPMSolid::init_style()
     critical_stretch = stretch_given > 0.0 ? stretch_given : 2.0 * drucker_prager.tensile_strength / stiffest;
   }
   neighbor->add_request(this, NeighConst::REQ_FULL);
+  hourglass_cache_valid = false;    // settings, masses or types may have changed since the last run
 }
 
 double PairCSPMSolid::init_one(int i, int j)
@@ -415,6 +417,9 @@ void PairCSPMSolid::grow_work_arrays()
   memory->destroy(hourglass_map);
   memory->destroy(hourglass_stiffness);
   memory->destroy(hourglass_energy_of);
+  memory->destroy(reference_image);
+  hourglass_cache_valid = false;    // the ghost reference images are gone
+  memory->create(reference_image, nmax_alloc, 3, "cspm/solid:reference_image");
   memory->create(fragment_label, nmax_alloc, "cspm/solid:fragment_label");
   memory->create(displacement, nmax_alloc, 3, "cspm/solid:displacement");
   memory->create(hourglass_map, nmax_alloc, kHourglassMapValues, "cspm/solid:hourglass_map");
@@ -460,7 +465,10 @@ void PairCSPMSolid::compute(int eflag, int vflag)
     comm->forward_comm(this, 1);
   }
 
-  if (hourglass_coeff > 0.0) update_displacements();
+  if (hourglass_coeff > 0.0) {
+    update_displacements();
+    update_hourglass_cache();
+  }
 
   const double *density_for_volume = atom->rho;
   if (!advance) {
@@ -493,6 +501,7 @@ void PairCSPMSolid::compute(int eflag, int vflag)
   }
 
   prepare_stress();
+  if (artstress_eps > 0.0 && artstress_integer_exponent == 0) update_reverse_slots();
   if (plane) pass_forces<2>(advance);
   else pass_forces<3>(advance);
 }
@@ -639,6 +648,8 @@ void PairCSPMSolid::pass_gradients(const double *density, bool advance)
   std::size_t slots = 0;
   for (int ii = 0; ii < inum; ii++) slots += numneigh[ilist[ii]];
   neighbour_kernels.grow(slots);
+  if (SECOND_ORDER) neighbour_kernels.grow_gradient_weights(slots, DIM);
+  double *const cached_g = SECOND_ORDER ? neighbour_kernels.gradient_weight.data() : nullptr;
   int *const cached_j = neighbour_kernels.j.data();
   int *const cached_slot = neighbour_kernels.slot.data();
   double *const cached_r = neighbour_kernels.r.data();
@@ -646,16 +657,16 @@ void PairCSPMSolid::pass_gradients(const double *density, bool advance)
   double *const cached_dw_over_r = neighbour_kernels.dw_over_r.data();
   int cached = 0;
   const bool with_hourglass = hourglass_coeff > 0.0;
-  hourglass_begin.assign(nlocal, 0);
-  hourglass_end.assign(nlocal, 0);
-  hourglass_pairs.clear();
+  const bool quadratic_hourglass = hourglass_fit == HourglassFit::QUADRATIC;
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
     const int itype = type[i];
     kernels_begin[i] = kernels_end[i] = cached;
-    hourglass_begin[i] = hourglass_end[i] = static_cast<int>(hourglass_pairs.size());
     if (!solid[itype]) continue;
-    if (with_hourglass) fit_hourglass_map(i);
+    if (with_hourglass) {
+      if (quadratic_hourglass) fit_hourglass_map<DIM, DIM == 2 ? 5 : 9>(i);
+      else fit_hourglass_map<DIM, DIM>(i);
+    }
     double A[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
     double B[3][3] = {{0.0}};
     double xs[3] = {0.0, 0.0, 0.0};
@@ -714,7 +725,7 @@ void PairCSPMSolid::pass_gradients(const double *density, bool advance)
       // second pass over the cached neighbours with the fitted gradient rows
       set_identity(ainv);
       double *rows = quadratic_rows[i];
-      fit.rows(rows);
+      fit.rows_in<DIM>(rows);
       for (int e = kernels_begin[i]; e < kernels_end[i]; e++) {
         const int j = cached_j[e];
         if (bonded && !bonded[cached_slot[e]]) continue;
@@ -724,6 +735,7 @@ void PairCSPMSolid::pass_gradients(const double *density, bool advance)
                              DIM == 3 ? (xj[2] - xi[2]) * inv_h : 0.0};
         double g[3];
         quadratic_weight(rows, DIM, p, volume[j] * cached_w[e] * inv_h, g);
+        for (int a = 0; a < DIM; a++) cached_g[DIM * e + a] = g[a];
         double dv[3] = {vj[0] - vi[0], vj[1] - vi[1], 0.0};
         if (DIM == 3) dv[2] = vj[2] - vi[2];
         for (int a = 0; a < DIM; a++)
@@ -791,6 +803,7 @@ void PairCSPMSolid::prepare_stress()
   const double *damage = fix->damage();
   const int dim = domain->dimension;
   fill_total_stress();
+  if (artstress_eps > 0.0) artificial_nonzero.assign(nall, 0);
   for (int i = 0; i < nall; i++) {
     if (!solid_type[type[i]]) continue;
     const double *sigma = total_stress[i];
@@ -805,8 +818,11 @@ void PairCSPMSolid::prepare_stress()
       for (int a = 0; a < 3; a++)
         for (int b = 0; b < 3; b++) out[3 * a + b] = S[a][0] * M[0][b] + S[a][1] * M[1][b] + S[a][2] * M[2][b];
     }
-    if (artstress_eps > 0.0)
+    if (artstress_eps > 0.0) {
       artificial_stress(sigma, rho[i], artstress_eps, artstress_principal, dim, artificial[i]);
+      for (int k = 0; k < 6; k++)
+        if (artificial[i][k] != 0.0) artificial_nonzero[i] = 1;
+    }
     if (hourglass_coeff > 0.0) {
       const double h = kernel.smoothing_length();
       hourglass_stiffness[i] = hourglass_coeff * materials[type[i]].youngs_modulus * (1.0 - damage[i]) *
@@ -846,11 +862,23 @@ void PairCSPMSolid::pass_forces(bool advance)
   const bool with_friction = contact_friction > 0.0;
   const bool with_reduced_mass = with_friction || contact_damping > 0.0;
   const double break_factor = 1.0 + critical_stretch;    // a bond breaks beyond this x r0
+  const bool with_hourglass = hourglass_coeff > 0.0;
+  const bool quadratic_hourglass = hourglass_fit == HourglassFit::QUADRATIC;
+  char *const hourglass_rebuild = with_hourglass ? hourglass_stale.data() : nullptr;
   const int *const cached_j = neighbour_kernels.j.data();
   const int *const cached_slot = neighbour_kernels.slot.data();
   const double *const cached_r = neighbour_kernels.r.data();
   const double *const cached_w = neighbour_kernels.w.data();
   const double *const cached_dw_over_r = neighbour_kernels.dw_over_r.data();
+  const double *const cached_g = neighbour_kernels.gradient_weight.data();    // cspm2
+  const char *const art_nonzero = with_artstress ? artificial_nonzero.data() : nullptr;
+  // shared f^n of owned pairs (non-integer n; else the product loop costs less than the lookup)
+  const bool share_factor = with_artstress && artstress_integer_exponent == 0;
+  const int nlocal = atom->nlocal;
+  if (share_factor) std::fill(pair_factor.begin(), pair_factor.end(), -1.0);
+  const int *const slot_offset = share_factor ? neighbour_offset.data() : nullptr;
+  const int *const reverse = share_factor ? reverse_slot.data() : nullptr;
+  double *const factor_of_slot = share_factor ? pair_factor.data() : nullptr;
   // members copied to locals: the stores into the bond flags could otherwise alias them
   const Correction corr = correction;
   const double *const mass = mass_of;
@@ -868,6 +896,7 @@ void PairCSPMSolid::pass_forces(bool advance)
     const double *sigma_i = total_stress[i];
     const double *sc_i = sc[i];
     const double *art_i = artificial[i];
+    const bool art_nonzero_i = with_artstress && art_nonzero[i];
     const double *xi = x0 + 3 * i;
     const double *vi = vest0 + 3 * i;
     const double rho_i = rho[i];
@@ -905,6 +934,7 @@ void PairCSPMSolid::pass_forces(bool advance)
             (bond_break == BondBreak::ANY || dvdx > 0.0)) {
           bonded[jj] = 0;
           intact = false;
+          if (hourglass_rebuild) hourglass_rebuild[i] = 1;    // its reference pairs and M_i change
           fix->remove_partner(i, tag[j]);
         }
         if (!intact) {
@@ -957,11 +987,11 @@ void PairCSPMSolid::pass_forces(bool advance)
       const double mj = mass[j];
       const double rho_j = rho[j];
       if (corr == Correction::CSPM2) {
-        // g_ij with the rows of i, g_ji with the rows of j (p_ji = -p_ij)
-        const double p_ij[3] = {-d[0] * inv_h, -d[1] * inv_h, -d[2] * inv_h};
+        // g_ij with the rows of i (from pass 1: intact there, as it is here), g_ji with the rows
+        // of j (p_ji = -p_ij)
         const double p_ji[3] = {d[0] * inv_h, d[1] * inv_h, d[2] * inv_h};
-        double g_ij[3], g_ji[3];
-        quadratic_weight(quadratic_rows[i], DIM, p_ij, volume_of[j] * cached_w[e] * inv_h, g_ij);
+        double g_ij[3] = {0.0, 0.0, 0.0}, g_ji[3];
+        for (int a = 0; a < DIM; a++) g_ij[a] = cached_g[DIM * e + a];
         const double *sigma_j = total_stress[j];
         double s_g_i[3], s_g_j[3];
         if (difference_form) {
@@ -1001,9 +1031,11 @@ void PairCSPMSolid::pass_forces(bool advance)
         }
       }
 
-      // dissipative and stabilising terms act on the pair gradient G_ij
+      // dissipative and stabilising terms act on the pair gradient G_ij; the artificial stress
+      // only where R_i or R_j is nonzero (else (R_i + R_j) f^n adds nothing: no pow)
       const bool viscous_pair = viscous && dvdx < 0.0;
-      if (!viscous_pair && !with_artstress) continue;
+      const bool art_pair = with_artstress && (art_nonzero_i || art_nonzero[j]);
+      if (!viscous_pair && !art_pair) continue;
       double T[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
       if (viscous_pair) {
         const double rsq = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
@@ -1016,27 +1048,41 @@ void PairCSPMSolid::pass_forces(bool advance)
         T[ZZ] -= visc;
         if (-phi > phi_max) phi_max = -phi;
       }
-      if (with_artstress) {
+      if (art_pair) {
         const double *art_j = artificial[j];
-        const double fn = artstress_factor(cached_w[e] * inv_w_dx);
+        double fn;
+        if (share_factor) {
+          // formed by an owned j before (r_ji = r_ij), else here
+          const int here = slot_offset[i] + cached_slot[e];
+          const int there = j < nlocal && reverse[here] >= 0 ? slot_offset[j] + reverse[here] : -1;
+          fn = there >= 0 ? factor_of_slot[there] : -1.0;
+          if (fn < 0.0) fn = artstress_factor(cached_w[e] * inv_w_dx);
+          factor_of_slot[here] = fn;
+        } else {
+          fn = artstress_factor(cached_w[e] * inv_w_dx);
+        }
         for (int k = 0; k < 6; k++) T[k] += (art_i[k] + art_j[k]) * fn;
       }
-      double gpair[3];
+      // in 2D T, A^{-1} and the gradient are in-plane: their z parts are not formed
+      double gpair[3] = {0.0, 0.0, 0.0};
       if (corr == Correction::CSPM) {
         double gi[3], gj[3];
-        sym_apply(ainv_i, grad, gi);
-        sym_apply(ainv[j], grad, gj);
-        for (int k = 0; k < 3; k++) gpair[k] = 0.5 * (gi[k] + gj[k]);
+        sym_apply_in<DIM>(ainv_i, grad, gi);
+        sym_apply_in<DIM>(ainv[j], grad, gj);
+        for (int k = 0; k < DIM; k++) gpair[k] = 0.5 * (gi[k] + gj[k]);
       } else {
-        for (int k = 0; k < 3; k++) gpair[k] = grad[k];
+        for (int k = 0; k < DIM; k++) gpair[k] = grad[k];
       }
       double tg[3];
-      sym_apply(T, gpair, tg);
+      sym_apply_in<DIM>(T, gpair, tg);
       for (int k = 0; k < DIM; k++) acc[k] += mj * tg[k];
     }
     const double mi = mass[i];
     for (int k = 0; k < DIM; k++) f[i][k] += mi * acc[k] + contact[k];
-    if (hourglass_coeff > 0.0) add_hourglass_forces(i, bonded, f[i]);
+    if (with_hourglass) {
+      if (quadratic_hourglass) add_hourglass_forces<DIM, DIM == 2 ? 5 : 9>(i, bonded, f[i]);
+      else add_hourglass_forces<DIM, DIM>(i, bonded, f[i]);
+    }
 
     // physics.md §3.8: the Courant step C h/(c_p + |v|) and Monaghan's viscous step
     // h/(c_p + 0.6 (alpha c0 + beta max|phi|)), the smaller of the two
@@ -1055,11 +1101,12 @@ void PairCSPMSolid::pass_forces(bool advance)
 
 double PairCSPMSolid::reference_volume(int i) const
 {
-  return mass_of[i] / materials[atom->type[i]].reference_density;
+  return atom_mass(i) / materials[atom->type[i]].reference_density;
 }
 
-// u_i = x_i (unwrapped with the image flags) - X_i for owned atoms, then to the ghosts, so
-// that X_ij = x_ij - (u_j - u_i) is the reference vector of the very image j of the pair
+// u_i = x_i (unwrapped with the image flags) - X_i for owned atoms, then to the ghosts; with the
+// reference images X of update_hourglass_cache, u_j - u_i = x_ij - X_ij for the very image j of
+// the pair
 void PairCSPMSolid::update_displacements()
 {
   double **x = atom->x;
@@ -1080,11 +1127,101 @@ void PairCSPMSolid::update_displacements()
   comm->forward_comm(this, 3);
 }
 
-// reference neighbours of owned atom i (cached for pass 2) and its least-squares map H_i of the
-// relative displacements
-void PairCSPMSolid::fit_hourglass_map(int i)
+// the slot of i in the neighbour list of each owned neighbour j, after each neighbour build
+// (the lists do not change in between)
+void PairCSPMSolid::update_reverse_slots()
 {
-  double **x = atom->x;
+  const int nlocal = atom->nlocal;
+  const int *numneigh = list->numneigh;
+  int **firstneigh = list->firstneigh;
+  if (reverse_slot_build == neighbor->ncalls && static_cast<int>(neighbour_offset.size()) == nlocal + 1) return;
+  neighbour_offset.assign(nlocal + 1, 0);
+  int total = 0;
+  for (int i = 0; i < nlocal; i++) {
+    neighbour_offset[i] = total;
+    total += numneigh[i];
+  }
+  neighbour_offset[nlocal] = total;
+  reverse_slot.assign(total, -1);
+  pair_factor.assign(total, -1.0);
+  for (int i = 0; i < nlocal; i++) {
+    const int *jlist = firstneigh[i];
+    for (int jj = 0; jj < numneigh[i]; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      if (j >= nlocal || reverse_slot[neighbour_offset[i] + jj] >= 0) continue;
+      const int *klist = firstneigh[j];
+      for (int kk = 0; kk < numneigh[j]; kk++) {
+        if ((klist[kk] & NEIGHMASK) != i) continue;
+        reverse_slot[neighbour_offset[i] + jj] = kk;
+        reverse_slot[neighbour_offset[j] + kk] = jj;
+        break;
+      }
+    }
+  }
+  reverse_slot_build = neighbor->ncalls;
+}
+
+// Keeps the reference pairs and M_i^{-1} of every owned atom equal to what the current
+// neighbour list, bonds and reference positions give: all of them after a neighbour-list build
+// (or a bond-flag rebuild or a change of the periodic box, which moves the periodic images), else
+// only the atoms with a bond broken since.
+void PairCSPMSolid::update_hourglass_cache()
+{
+  const int nlocal = atom->nlocal;
+  const int inum = list->inum;
+  const int *ilist = list->ilist;
+  const int *type = atom->type;
+  const double box[6] = {domain->xperiodic ? domain->xprd : 0.0, domain->yperiodic ? domain->yprd : 0.0,
+                         domain->zperiodic ? domain->zprd : 0.0, domain->xy, domain->xz, domain->yz};
+  bool same_box = true;
+  for (int k = 0; k < 6; k++) same_box = same_box && box[k] == hourglass_cache_box[k];
+  if (hourglass_cache_valid && hourglass_cache_build == neighbor->ncalls && same_box &&
+      static_cast<int>(hourglass_stale.size()) == nlocal) {
+    for (int ii = 0; ii < inum; ii++) {
+      const int i = ilist[ii];
+      if (!hourglass_stale[i]) continue;
+      build_hourglass_entries(i, hourglass_begin[i]);
+      hourglass_stale[i] = 0;
+    }
+    return;
+  }
+  // reference positions X_i - (image flags) x (box) of the owned atoms, i.e. x_i - u_i: the
+  // reference position in the periodic image the atom is wrapped into now (the flags change
+  // only when atoms are wrapped, at a neighbour build), then of the ghost images with their
+  // periodic shift
+  double **reference = fix->reference_positions();
+  const imageint *image = atom->image;
+  const double origin[3] = {0.0, 0.0, 0.0};
+  for (int i = 0; i < nlocal; i++) {
+    double offset[3];
+    domain->unmap(origin, image[i], offset);
+    for (int k = 0; k < 3; k++) reference_image[i][k] = reference[i][k] - offset[k];
+  }
+  comm_mode = CommMode::REFERENCE;
+  comm->forward_comm(this, 3);
+  const int terms = hourglass_terms(domain->dimension, hourglass_fit);
+  hourglass_pairs.clear();
+  hourglass_begin.assign(nlocal, 0);
+  hourglass_end.assign(nlocal, 0);
+  hourglass_used.assign(nlocal, 0);
+  hourglass_inverse.assign(static_cast<std::size_t>(nlocal) * terms * terms, 0.0);
+  hourglass_stale.assign(nlocal, 0);
+  for (int ii = 0; ii < inum; ii++) {
+    const int i = ilist[ii];
+    const int first = static_cast<int>(hourglass_pairs.size());
+    hourglass_begin[i] = hourglass_end[i] = first;
+    if (solid_type[type[i]]) build_hourglass_entries(i, first);
+  }
+  hourglass_cache_valid = true;
+  hourglass_cache_build = neighbor->ncalls;
+  for (int k = 0; k < 6; k++) hourglass_cache_box[k] = box[k];
+}
+
+// reference pairs of owned atom i from its neighbour list, written from index `first` of
+// hourglass_pairs (its end in a full rebuild; hourglass_begin[i] after a bond broke, where
+// fewer pairs remain), and M_i^{-1}
+void PairCSPMSolid::build_hourglass_entries(int i, int first)
+{
   int *type = atom->type;
   const int dim = domain->dimension;
   const double support_sq = kernel.support_radius() * kernel.support_radius();
@@ -1092,39 +1229,71 @@ void PairCSPMSolid::fit_hourglass_map(int i)
   const int *jlist = list->firstneigh[i];
   const int jnum = list->numneigh[i];
   const char *bonded = bond_slots(i);
-  const double *u_i = displacement[i];
-  HourglassFitter fitter(dim, hourglass_fit);
+  const double *X_i = reference_image[i];
+  const double v0_i = reference_volume(i);
+  const bool append = first == static_cast<int>(hourglass_pairs.size());
+  const int limit = hourglass_end[i];
+  HourglassMoments moments(dim, hourglass_fit);
+  int n = first;
   for (int jj = 0; jj < jnum; jj++) {
     const int j = jlist[jj] & NEIGHMASK;
     if (!solid_type[type[j]]) continue;
     if (bonded && !bonded[jj]) continue;
-    const double *u_j = displacement[j];
-    const double u_rel[3] = {u_j[0] - u_i[0], u_j[1] - u_i[1], u_j[2] - u_i[2]};
-    const double X[3] = {(x[j][0] - x[i][0]) - u_rel[0], (x[j][1] - x[i][1]) - u_rel[1],
-                         (x[j][2] - x[i][2]) - u_rel[2]};
+    const double *X_j = reference_image[j];
+    const double X[3] = {X_j[0] - X_i[0], X_j[1] - X_i[1], X_j[2] - X_i[2]};
     const double r0_sq = X[0] * X[0] + X[1] * X[1] + X[2] * X[2];
     if (r0_sq >= support_sq || r0_sq == 0.0) continue;
     const double w = kernel.value(std::sqrt(r0_sq));
-    hourglass_pairs.push_back({j, jj, w, {X[0], X[1], X[2]}});
+    const HourglassPair pair = {j, jj, reference_volume(j) * w, v0_i * w,
+                                {X[0] * inv_h, X[1] * inv_h, X[2] * inv_h}};
+    if (append) {
+      hourglass_pairs.push_back(pair);
+    } else {
+      if (n >= limit) error->one(FLERR, "{}: internal error, hourglass pairs of atom {} grew", kStyle, atom->tag[i]);
+      hourglass_pairs[n] = pair;
+    }
+    n++;
     double q[kMaxHourglassTerms];
     hourglass_basis(X, inv_h, dim, hourglass_fit, q);
-    fitter.add(q, u_rel, reference_volume(j) * w);
+    moments.add(q, pair.weight_ij);
   }
-  hourglass_end[i] = static_cast<int>(hourglass_pairs.size());
-  fitter.solve(hourglass_map[i]);
+  hourglass_end[i] = n;
+  const int terms = moments.terms();
+  hourglass_used[i] = moments.invert(hourglass_inverse.data() + static_cast<std::size_t>(i) * terms * terms);
 }
 
-// f_i += sum_j [k_i w_ij e_ij - k_j w_ji e_ji]; Phi_i = k_i/2 sum_j w_ij |e_ij|^2
+// the least-squares map H_i of the relative displacements of owned atom i: N_i from this step's
+// displacements, M_i^{-1} from the cache
+template <int DIM, int TERMS>
+void PairCSPMSolid::fit_hourglass_map(int i)
+{
+  const double *u_i = displacement[i];
+  double N[3][kMaxHourglassTerms] = {};
+  const HourglassPair *last = hourglass_pairs.data() + hourglass_end[i];
+  for (const HourglassPair *pair = hourglass_pairs.data() + hourglass_begin[i]; pair != last; ++pair) {
+    const double *u_j = displacement[pair->j];
+    double u_rel[3];
+    for (int k = 0; k < DIM; k++) u_rel[k] = u_j[k] - u_i[k];
+    double q[kMaxHourglassTerms];
+    hourglass_basis_of_scaled<DIM, TERMS>(pair->scaled, q);
+    for (int a = 0; a < TERMS; a++) {
+      const double wq = pair->weight_ij * q[a];
+      for (int k = 0; k < DIM; k++) N[k][a] += wq * u_rel[k];
+    }
+  }
+  hourglass_map_from_inverse(N, hourglass_inverse.data() + static_cast<std::size_t>(i) * TERMS * TERMS,
+                             TERMS, hourglass_used[i], DIM, hourglass_map[i]);
+}
+
+// f_i += sum_j [k_i w_ij e_ij - k_j w_ji e_ji]; Phi_i = k_i/2 sum_j w_ij |e_ij|^2. In 2D the z
+// components (u_z = 0, so e_z = 0) are not formed.
+template <int DIM, int TERMS>
 void PairCSPMSolid::add_hourglass_forces(int i, const char *bonded, double *force)
 {
-  const int dim = domain->dimension;
-  const double inv_h = 1.0 / kernel.smoothing_length();
-  const int terms = hourglass_terms(dim, hourglass_fit);
   const double *u_i = displacement[i];
   const double *map_i = hourglass_map[i];
   const bool active_i = map_i[kHourglassActive] != 0.0;
   const double k_i = hourglass_stiffness[i];
-  const double v0_i = reference_volume(i);
   double energy = 0.0;
   double sum[3] = {0.0, 0.0, 0.0};
   const HourglassPair *last = hourglass_pairs.data() + hourglass_end[i];
@@ -1133,30 +1302,39 @@ void PairCSPMSolid::add_hourglass_forces(int i, const char *bonded, double *forc
     const int j = pair->j;
     const double *map_j = hourglass_map[j];
     const double *u_j = displacement[j];
-    const double u_ij[3] = {u_j[0] - u_i[0], u_j[1] - u_i[1], u_j[2] - u_i[2]};
-    const double u_ji[3] = {-u_ij[0], -u_ij[1], -u_ij[2]};
-    const double *X_ij = pair->reference;
-    const double X_ji[3] = {-X_ij[0], -X_ij[1], -X_ij[2]};
+    double u_ij[3];
+    for (int k = 0; k < DIM; k++) u_ij[k] = u_j[k] - u_i[k];
+    // q(X_ji) = q(-X_ij): the linear terms change sign, the products do not
+    double q_ij[kMaxHourglassTerms], q_ji[kMaxHourglassTerms];
+    hourglass_basis_of_scaled<DIM, TERMS>(pair->scaled, q_ij);
+    for (int a = 0; a < TERMS; a++) q_ji[a] = a < DIM ? -q_ij[a] : q_ij[a];
     // the pair term is written so that the owner of j evaluates exactly its negative
     double term_i[3] = {0.0, 0.0, 0.0}, term_j[3] = {0.0, 0.0, 0.0};
     if (active_i) {
-      double q[kMaxHourglassTerms], e[3];
-      hourglass_basis(X_ij, inv_h, dim, hourglass_fit, q);
-      hourglass_residual(map_i, terms, q, u_ij, e);
-      const double kw = k_i * (reference_volume(j) * pair->kernel_value);
-      for (int k = 0; k < 3; k++) term_i[k] = kw * e[k];
-      energy += 0.5 * kw * (e[0] * e[0] + e[1] * e[1] + e[2] * e[2]);
+      const double kw = k_i * pair->weight_ij;
+      double e_sq = 0.0;
+      for (int k = 0; k < DIM; k++) {
+        const double *row = map_i + k * kMaxHourglassTerms;
+        double predicted = 0.0;
+        for (int a = 0; a < TERMS; a++) predicted += row[a] * q_ij[a];
+        const double e = u_ij[k] - predicted;
+        term_i[k] = kw * e;
+        e_sq += e * e;
+      }
+      energy += 0.5 * kw * e_sq;
     }
     if (map_j[kHourglassActive] != 0.0) {
-      double q[kMaxHourglassTerms], e[3];
-      hourglass_basis(X_ji, inv_h, dim, hourglass_fit, q);
-      hourglass_residual(map_j, terms, q, u_ji, e);
-      const double kw = hourglass_stiffness[j] * (v0_i * pair->kernel_value);
-      for (int k = 0; k < 3; k++) term_j[k] = kw * e[k];
+      const double kw = hourglass_stiffness[j] * pair->weight_ji;
+      for (int k = 0; k < DIM; k++) {
+        const double *row = map_j + k * kMaxHourglassTerms;
+        double predicted = 0.0;
+        for (int a = 0; a < TERMS; a++) predicted += row[a] * q_ji[a];
+        term_j[k] = kw * (-u_ij[k] - predicted);
+      }
     }
-    for (int k = 0; k < 3; k++) sum[k] += term_i[k] - term_j[k];
+    for (int k = 0; k < DIM; k++) sum[k] += term_i[k] - term_j[k];
   }
-  for (int k = 0; k < 3; k++) force[k] += sum[k];
+  for (int k = 0; k < DIM; k++) force[k] += sum[k];
   hourglass_energy_of[i] = energy;
 }
 
@@ -1216,6 +1394,7 @@ void PairCSPMSolid::rebuild_bond_flags()
   bond_offset[nlocal] = total;
   bond_flag.assign(total, 0);
   bond_length.assign(total, 0.0);
+  hourglass_cache_valid = false;
   for (int i = 0; i < nlocal; i++) {
     if (!solid_type[type[i]]) continue;
     const int *jlist = list->firstneigh[i];
@@ -1239,7 +1418,7 @@ void PairCSPMSolid::rebuild_bond_flags()
 
 // G[c][b] = d sigma_c / d x_b of owned atom i from total_stress (current stresses of i and its
 // bonded neighbours), with the corrected gradient weights of pass 1 (this step's kernel
-// cache). Returns true, with the offset to the surface, if i is in the outer layer: no bonded
+// cache; cspm2: its cached g_ij). Returns true, with the offset to the surface, if i is in the outer layer: no bonded
 // neighbour lies more than 3/4 dx beyond it along its outward normal -sum_j V_j grad_i W_ij
 // (a neighbour one row further out lies dx beyond; the neighbours of a corner atom along its
 // two faces 0.71 dx).
@@ -1247,7 +1426,6 @@ bool PairCSPMSolid::stress_gradient(int i, double G[6][3], double surface_offset
 {
   const int dim = domain->dimension;
   double **x = atom->x;
-  const double inv_h = 1.0 / kernel.smoothing_length();
   const char *bonded = bond_slots(i);
   const double *sigma_i = total_stress[i];
   double M[3][3];
@@ -1263,8 +1441,8 @@ bool PairCSPMSolid::stress_gradient(int i, double G[6][3], double surface_offset
     for (int b = 0; b < dim; b++) normal[b] -= vfac * d[b];
     double g[3] = {0.0, 0.0, 0.0};
     if (correction == Correction::CSPM2) {
-      const double p[3] = {-d[0] * inv_h, -d[1] * inv_h, -d[2] * inv_h};
-      quadratic_weight(quadratic_rows[i], dim, p, volume_of[j] * neighbour_kernels.w[e] * inv_h, g);
+      // g_ij of pass 1 (bonded entries of this step)
+      for (int b = 0; b < dim; b++) g[b] = neighbour_kernels.gradient_weight[dim * e + b];
     } else {
       // V_j (W'/r) A_i^{-1} (x_i - x_j), the weight of the first-order velocity gradient
       for (int b = 0; b < dim; b++) g[b] = vfac * (M[b][0] * d[0] + M[b][1] * d[1] + M[b][2] * d[2]);
@@ -1377,7 +1555,7 @@ void PairCSPMSolid::fragment_labels(double *labels_out)
    forward communication
 ------------------------------------------------------------------------------------------------ */
 
-int PairCSPMSolid::pack_forward_comm(int n, int *list_send, double *buf, int /*pbc_flag*/, int * /*pbc*/)
+int PairCSPMSolid::pack_forward_comm(int n, int *list_send, double *buf, int pbc_flag, int *pbc)
 {
   int m = 0;
   if (comm_mode == CommMode::VOLUME_DENSITY) {
@@ -1392,6 +1570,20 @@ int PairCSPMSolid::pack_forward_comm(int n, int *list_send, double *buf, int /*p
   } else if (comm_mode == CommMode::DISPLACEMENT) {
     for (int k = 0; k < n; k++)
       for (int c = 0; c < 3; c++) buf[m++] = displacement[list_send[k]][c];
+  } else if (comm_mode == CommMode::REFERENCE) {
+    // the periodic shift of the image, as LAMMPS shifts the positions of ghosts
+    double shift[3] = {0.0, 0.0, 0.0};
+    if (pbc_flag && !domain->triclinic) {
+      shift[0] = pbc[0] * domain->xprd;
+      shift[1] = pbc[1] * domain->yprd;
+      shift[2] = pbc[2] * domain->zprd;
+    } else if (pbc_flag) {
+      shift[0] = pbc[0] * domain->xprd + pbc[5] * domain->xy + pbc[4] * domain->xz;
+      shift[1] = pbc[1] * domain->yprd + pbc[3] * domain->yz;
+      shift[2] = pbc[2] * domain->zprd;
+    }
+    for (int k = 0; k < n; k++)
+      for (int c = 0; c < 3; c++) buf[m++] = reference_image[list_send[k]][c] + shift[c];
   } else {
     double **stress = fix->deviatoric_stress();
     const double *damage = fix->damage();
@@ -1426,6 +1618,9 @@ void PairCSPMSolid::unpack_forward_comm(int n, int first, double *buf)
   } else if (comm_mode == CommMode::DISPLACEMENT) {
     for (int i = first; i < last; i++)
       for (int c = 0; c < 3; c++) displacement[i][c] = buf[m++];
+  } else if (comm_mode == CommMode::REFERENCE) {
+    for (int i = first; i < last; i++)
+      for (int c = 0; c < 3; c++) reference_image[i][c] = buf[m++];
   } else {
     double **stress = fix->deviatoric_stress();
     double *damage = fix->damage();
@@ -1539,21 +1734,26 @@ void PairCSPMSolid::read_restart(FILE *fp)
 }
 
 // Per-atom work arrays plus the per-neighbour caches (kernel values, bond flags and break
-// lengths, hourglass reference pairs), counted at their allocated capacity.
+// lengths, hourglass reference pairs and inverses), counted at their allocated capacity.
 double PairCSPMSolid::memory_usage()
 {
   double bytes = static_cast<double>(nmax_alloc) *
-      (4 * 6 + 9 + 5 + 3 + kHourglassMapValues + 2) * sizeof(double);
+      (4 * 6 + 9 + 5 + 3 + 3 + kHourglassMapValues + 2) * sizeof(double);
   const NeighbourKernels &nk = neighbour_kernels;
   bytes += static_cast<double>(nk.j.capacity() + nk.slot.capacity()) * sizeof(int) +
-      static_cast<double>(nk.r.capacity() + nk.w.capacity() + nk.dw_over_r.capacity()) *
-          sizeof(double);
+      static_cast<double>(nk.r.capacity() + nk.w.capacity() + nk.dw_over_r.capacity() +
+                          nk.gradient_weight.capacity()) * sizeof(double);
   bytes += static_cast<double>(kernels_begin.capacity() + kernels_end.capacity() +
                                bond_offset.capacity() + hourglass_begin.capacity() +
                                hourglass_end.capacity()) * sizeof(int);
-  bytes += static_cast<double>(bond_flag.capacity()) * sizeof(char) +
+  bytes += static_cast<double>(bond_flag.capacity() + artificial_nonzero.capacity()) * sizeof(char) +
       static_cast<double>(bond_length.capacity()) * sizeof(double) +
-      static_cast<double>(hourglass_pairs.capacity()) * sizeof(HourglassPair);
+      static_cast<double>(hourglass_pairs.capacity()) * sizeof(HourglassPair) +
+      static_cast<double>(hourglass_inverse.capacity()) * sizeof(double) +
+      static_cast<double>(hourglass_used.capacity()) * sizeof(int) +
+      static_cast<double>(hourglass_stale.capacity()) * sizeof(char) +
+      static_cast<double>(neighbour_offset.capacity() + reverse_slot.capacity()) * sizeof(int) +
+      static_cast<double>(pair_factor.capacity()) * sizeof(double);
   return bytes;
 }
 

@@ -89,7 +89,7 @@ class PairCSPMSolid : public LAMMPS_NS::Pair {
   void fragment_labels(double *labels_out);
 
  private:
-  enum class CommMode { VOLUME_DENSITY, DENSITY, STATE, FRAGMENT, DISPLACEMENT, DAMAGE };
+  enum class CommMode { VOLUME_DENSITY, DENSITY, STATE, FRAGMENT, DISPLACEMENT, REFERENCE, DAMAGE };
   enum class DamageGrowth { INSTANT, RATE };
   // where the onset criterion is checked: at the atom, or for outer atoms also at the free
   // surface dx/2 beyond it
@@ -145,6 +145,7 @@ class PairCSPMSolid : public LAMMPS_NS::Pair {
   double **total_stress = nullptr;          // sigma_i = s_i - p_i I, 6 comps
   double **stress_correction = nullptr;     // sigma_i A_i^{-1}, 3x3 row-major
   double **artificial = nullptr;            // R_i, 6 comps
+  std::vector<char> artificial_nonzero;     // R_i != 0 (some principal stress tensile), local + ghost
   double **stress_rate = nullptr;           // ds_i/dt, 6 comps (local)
   double *volume_density = nullptr;         // density used for V_j in pass 1
   double *reinit_density = nullptr;         // new density from re-initialisation (local)
@@ -159,13 +160,15 @@ class PairCSPMSolid : public LAMMPS_NS::Pair {
   // solid neighbours inside the support of each owned atom, with the kernel evaluated once per
   // step in pass 1 and reused by pass 2 (positions do not change between the passes); one
   // array per quantity (the kernel is evaluated over a contiguous run of r), they only grow,
-  // kernels_begin/end delimit each atom's entries of this step
+  // kernels_begin/end delimit each atom's entries of this step. With cspm2 also the weights
+  // g_ij of pass 1 (the rows of i do not change before pass 2), DIM per entry, for intact pairs
   struct NeighbourKernels {
     std::vector<int> j;                // neighbour index (owned or ghost)
     std::vector<int> slot;             // index in the neighbour list of i (bond flags)
     std::vector<double> r;             // r_ij
     std::vector<double> w;             // W(r_ij)
     std::vector<double> dw_over_r;     // W'(r_ij) / r_ij
+    std::vector<double> gradient_weight;    // cspm2: g_ij (DIM per entry)
     void grow(std::size_t n)
     {
       if (j.size() >= n) return;
@@ -175,20 +178,47 @@ class PairCSPMSolid : public LAMMPS_NS::Pair {
       w.resize(n);
       dw_over_r.resize(n);
     }
+    void grow_gradient_weights(std::size_t n, int dim)
+    {
+      if (gradient_weight.size() < n * dim) gradient_weight.resize(n * dim);
+    }
   };
   NeighbourKernels neighbour_kernels;
   std::vector<int> kernels_begin, kernels_end;    // per owned atom
 
   // reference neighbours of each owned atom for the hourglass control: |X_ij| < support, solid,
-  // bonded; reference vector X_ij = X_j - X_i and weight w_ij = V0_j W(|X_ij|)
+  // bonded; scaled reference vector p_ij = X_ij / h and weights w_ij = V0_j W(|X_ij|),
+  // w_ji = V0_i W(|X_ij|). With M_i^{-1} (hourglass_inverse) they depend on the reference
+  // positions, the masses and the bonds only, so they are kept (derived data, never stored in a
+  // restart) and rebuilt after each neighbour-list build (atoms are renumbered only then), when
+  // the bond flags are rebuilt or the periodic box changes, and per atom once one of its bonds
+  // has broken: update_hourglass_cache
   struct HourglassPair {
     int j;
     int slot;              // index in the neighbour list of i (bond flags)
-    double kernel_value;   // W(|X_ij|); w_ij = V0_j W, w_ji = V0_i W
-    double reference[3];   // X_ij
+    double weight_ij;      // w_ij = V0_j W(|X_ij|)
+    double weight_ji;      // w_ji = V0_i W(|X_ij|)
+    double scaled[3];      // p_ij = X_ij / h
   };
   std::vector<HourglassPair> hourglass_pairs;
   std::vector<int> hourglass_begin, hourglass_end;    // per owned atom
+  std::vector<double> hourglass_inverse;    // M_i^{-1} per owned atom, terms x terms
+  std::vector<int> hourglass_used;          // terms of the fit of i (0: singular, inactive)
+  std::vector<char> hourglass_stale;        // per owned atom: a bond broke, rebuild its entries
+  bool hourglass_cache_valid = false;       // false: rebuild every atom's entries
+  LAMMPS_NS::bigint hourglass_cache_build = -1;    // neighbor->ncalls of the cached entries
+  double hourglass_cache_box[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};    // periodic lengths, tilts
+  double **reference_image = nullptr;       // x - u: X in the current periodic image, owned + ghost
+
+  // artificial stress with a non-integer exponent: f^n depends on r_ij only, the same from i
+  // and from j, so for a pair of owned atoms the owner processed second in pass 2 takes the
+  // pow of the first. Slots are neighbour-list positions (neighbour_offset[i] + jj);
+  // reverse_slot gives the slot of i in the list of an owned j (-1: none), rebuilt after each
+  // neighbour build; pair_factor holds this step's f^n per slot (-1: not formed)
+  std::vector<int> neighbour_offset;
+  std::vector<int> reverse_slot;
+  std::vector<double> pair_factor;
+  LAMMPS_NS::bigint reverse_slot_build = -1;    // neighbor->ncalls of reverse_slot
 
   FixCSPMSolid *fix = nullptr;
   CommMode comm_mode = CommMode::STATE;
@@ -209,8 +239,12 @@ class PairCSPMSolid : public LAMMPS_NS::Pair {
   void prepare_stress();
   template <int DIM> void pass_forces(bool advance);
   void update_displacements();
-  void fit_hourglass_map(int i);
-  void add_hourglass_forces(int i, const char *bonded, double *force);
+  void update_reverse_slots();
+  void update_hourglass_cache();
+  void build_hourglass_entries(int i, int first);
+  // TERMS: hourglass_terms(DIM, hourglass_fit), known at compile time
+  template <int DIM, int TERMS> void fit_hourglass_map(int i);
+  template <int DIM, int TERMS> void add_hourglass_forces(int i, const char *bonded, double *force);
   double reference_volume(int i) const;
   double atom_mass(int i) const;
   // f^n of the artificial stress, f = W(r)/W(dx): repeated products for integer n (Gray's 4)
