@@ -7,6 +7,7 @@
 
 #include "compute_cspm_atom.h"
 #include "compute_cspm_fragment_atom.h"
+#include "fix_cspm_clamp.h"
 #include "fix_cspm_solid.h"
 #include "fix_ice_damping.h"
 #include "fix_ice_foundation.h"
@@ -32,6 +33,11 @@ void *create_pair_cspm_solid(void *lmp)
 void *create_fix_cspm_solid(void *lmp, int narg, char **arg)
 {
   return new FixCSPMSolid(static_cast<LAMMPS_NS::LAMMPS *>(lmp), narg, arg);
+}
+
+void *create_fix_cspm_clamp(void *lmp, int narg, char **arg)
+{
+  return new FixCSPMClamp(static_cast<LAMMPS_NS::LAMMPS *>(lmp), narg, arg);
 }
 
 void *create_fix_ice_foundation(void *lmp, int narg, char **arg)
@@ -84,6 +90,11 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
   plugin.name = "cspm/solid";
   plugin.info = "state and time integration of the CSPM solid (icecspm)";
   plugin.creator.v2 = &icecspm::create_fix_cspm_solid;
+  reg(&plugin, lmp);
+
+  plugin.name = "cspm/clamp";
+  plugin.info = "no-slip mirror clamp: mirrored v-hat behind a clamp face (icecspm)";
+  plugin.creator.v2 = &icecspm::create_fix_cspm_clamp;
   reg(&plugin, lmp);
 
   plugin.name = "ice/foundation";

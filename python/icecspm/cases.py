@@ -634,6 +634,10 @@ class OscillatingPlate(SolidCase):
     hourglass: float = param(1.0, "measured: without it cspm2 at dx = 0.002 lost 59% of the "
                              "energy in 2.25 periods to an odd-even mode and the period "
                              "drifted; with C = 1 energy stays within 0.5%", lo=0.0, hi=1.0)
+    clamp: str = param("fixed", "numerical choice, to be measured: fixed (the clamp atoms keep "
+                       "v-hat = 0) or mirror (fix cspm/clamp: v-hat = -v-hat of the mirror atom "
+                       "across the face x = 0 within the kernel support)",
+                       choices=("fixed", "mirror"))
     vf: float = param(0.01, "physics.md §9.1: V_f <= 0.01 for the linear check", lo=0.0,
                       hi=0.05, lo_open=True)
     dx: float = param(0.004, "lead's brief: quick 0.004 (5 through H), paper 0.002 (Gray)",
@@ -703,6 +707,7 @@ class OscillatingPlate(SolidCase):
                "group clamp type 2",
                f"group tip id {' '.join(str(i) for i in tip)}"]
             + self.styles("free")
+            + (["fix clamp clamp cspm/clamp x 0.0 hi"] if self.clamp == "mirror" else [])
             + [
                 "variable t equal time",
                 "variable tipy equal xcm(tip,y)",

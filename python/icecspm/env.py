@@ -42,6 +42,7 @@ EXPECTED_STYLES: list[tuple[str, str]] = [
     ("compute", "cspm/atom"),
     ("compute", "cspm/fragment/atom"),
     ("fix", "cspm/solid"),
+    ("fix", "cspm/clamp"),
 ]
 
 #: Default command-line arguments of :func:`new_lammps` (quiet; errors still raise).
