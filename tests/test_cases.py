@@ -141,6 +141,14 @@ def test_plate_geometry_and_velocity(tmp_path):
     assert "viscosity 1.0 1.0 artstress 0.0 4.0 principal xsph 0.5 correction cspm2" in text
     assert "hourglass 1.0 quadratic" in text
     assert case.reference_period == pytest.approx(0.2540, abs=1e-4)
+    # the clamp: fix cspm/clamp on the face x = 0 (mirror) or none (fixed), after fix cspm/solid
+    mirror = OscillatingPlate(clamp="mirror").render_deck(tmp_path / "mirror").read_text()
+    fixed = OscillatingPlate(clamp="fixed").render_deck(tmp_path / "fixed").read_text()
+    assert "cspm/clamp" not in fixed
+    assert "fix clamp clamp cspm/clamp x 0.0 hi\n" in mirror
+    assert mirror.index("cspm/solid cfl") < mirror.index("cspm/clamp")
+    with pytest.raises(IcecspmError, match="clamp"):
+        OscillatingPlate(clamp="ghost")
 
 
 def test_bar_mode_and_boundaries(tmp_path):
