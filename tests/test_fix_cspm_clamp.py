@@ -216,6 +216,28 @@ def test_mirror_changes_the_root():
     assert not np.array_equal(tips[0], tips[1])
 
 
+def test_work_of_the_mirror_closes_the_energy_balance():
+    """The mirrored layer strains without the clamp moving: E_s + E_k of fix cspm/solid grows
+    by the work W = f_clamp[2] the mirror does, and E_s + E_k - W is conserved (inviscid, no
+    XSPH, no hourglass control: the scheme's own balance; a fixed clamp holds E to 3e-5)."""
+    solid = SOLID.replace("correction cspm2 hourglass 1.0 quadratic",
+                          "correction cspm2 viscosity 0 0 xsph 0")
+    lmp = make(solid=solid)
+    try:
+        lmp.command("run 0")
+        e0 = lmp.extract_fix("solid", 0, 1, 2)
+        assert lmp.extract_fix("clamp", 0, 1, 1) == 0.0
+        lmp.command("run 300")
+        e = lmp.extract_fix("solid", 0, 1, 2)
+        work = lmp.extract_fix("clamp", 0, 1, 1)
+        assert abs(e / e0 - 1.0) > 1.0                       # the mirrored layer's strain energy
+        assert abs((e - work) / e0 - 1.0) < 2e-3             # measured 3e-5
+        assert lmp.extract_fix("clamp", 0, 1, 0) == 16.0
+        assert lmp.extract_fix("clamp", 0, 1, 2) != 0.0      # the power of the latest step
+    finally:
+        lmp.close()
+
+
 def test_restart_continues_exactly(tmp_path):
     """Partners come from the reference positions at every setup: a restart after the free
     atoms moved finds the same partners and continues bit-identically."""
@@ -223,6 +245,7 @@ def test_restart_continues_exactly(tmp_path):
     try:
         straight.command("run 20")
         _, x_ref, v_ref, vest_ref, _, partner_ref = per_atom(straight)
+        work_ref = straight.extract_fix("clamp", 0, 1, 1)
     finally:
         straight.close()
     first = make()
@@ -243,10 +266,12 @@ def test_restart_continues_exactly(tmp_path):
             run 10
             """))
         _, x, v, vest, _, partner = per_atom(lmp)
+        work = lmp.extract_fix("clamp", 0, 1, 1)
     finally:
         lmp.close()
     assert np.array_equal(partner, partner_ref)
     assert np.array_equal(x, x_ref) and np.array_equal(v, v_ref) and np.array_equal(vest, vest_ref)
+    assert work == work_ref != 0.0    # the work is in the restart file, f^n from the setup
 
 
 # ---------------------------------------------------------------- 2 ranks
@@ -258,8 +283,9 @@ variable sx equal c_sums[1]
 variable sy equal c_sums[2]
 variable svx equal c_sums[3]
 variable svy equal c_sums[4]
+variable w equal f_clamp[2]
 run 30
-print "SUMS ${{sx}} ${{sy}} ${{svx}} ${{svy}}"
+print "SUMS ${{sx}} ${{sy}} ${{svx}} ${{svy}} ${{w}}"
 """
 
 
@@ -285,8 +311,8 @@ def test_two_ranks_match_one_rank(tmp_path):
     rc2, out2 = _run_lmp(tmp_path, deck.format(comm=comm, balance=BALANCE), 2)
     assert rc2 == 0, out2
     assert "2 by 1 by 1 MPI processor grid" in out2
-    s1 = re.search(r"^SUMS (\S+) (\S+) (\S+) (\S+)", out1, re.M).groups()
-    s2 = re.search(r"^SUMS (\S+) (\S+) (\S+) (\S+)", out2, re.M).groups()
+    s1 = re.search(r"^SUMS (\S+) (\S+) (\S+) (\S+) (\S+)", out1, re.M).groups()
+    s2 = re.search(r"^SUMS (\S+) (\S+) (\S+) (\S+) (\S+)", out2, re.M).groups()
     assert np.allclose([float(a) for a in s1], [float(a) for a in s2], rtol=1e-12, atol=1e-15)
     assert re.search(r"16 clamp atoms within depth 0.036\d* of the face x = 0", out2), out2
 

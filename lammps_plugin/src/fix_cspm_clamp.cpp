@@ -20,6 +20,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <string>
 #include <unordered_map>
 
@@ -84,13 +85,18 @@ FixCSPMClamp::FixCSPMClamp(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, narg, a
   }
 
   scalar_flag = 1;
+  vector_flag = 1;
+  size_vector = 3;
   global_freq = 1;
   extscalar = 0;
+  extvector = -1;
+  extlist = new int[3]{0, 1, 1};
+  restart_global = 1;
   peratom_flag = 1;
   size_peratom_cols = 0;
   peratom_freq = 1;
   comm_forward = 3;
-  maxexchange = 1;
+  maxexchange = 4;
 
   FixCSPMClamp::grow_arrays(atom->nmax);
   atom->add_callback(Atom::GROW);
@@ -101,11 +107,14 @@ FixCSPMClamp::~FixCSPMClamp()
 {
   atom->delete_callback(id, Atom::GROW);
   memory->destroy(partner);
+  memory->destroy(force_prev);
+  delete[] extlist;
+  extlist = nullptr;
 }
 
 int FixCSPMClamp::setmask()
 {
-  return PRE_FORCE;
+  return PRE_FORCE | POST_FORCE;
 }
 
 void FixCSPMClamp::init()
@@ -155,6 +164,14 @@ void FixCSPMClamp::setup_pre_force(int /*vflag*/)
 {
   find_partners();
   apply_mirror();
+}
+
+// after the setup force evaluation: f^n of the first step's work
+void FixCSPMClamp::setup(int /*vflag*/)
+{
+  double **f = atom->f;
+  for (int i = 0; i < atom->nlocal; i++)
+    for (int k = 0; k < 3; k++) force_prev[i][k] = partner[i] != 0.0 ? f[i][k] : 0.0;
 }
 
 void FixCSPMClamp::pre_force(int /*vflag*/)
@@ -300,9 +317,49 @@ void FixCSPMClamp::apply_mirror()
   comm->forward_comm(this, 3);
 }
 
+// the work the mirror does on the solid: the forces on the clamp atoms are computed (not
+// applied), and the pair style's energy balance charges them with the mirrored v-hat
+void FixCSPMClamp::post_force(int /*vflag*/)
+{
+  double **vest = atom->vest;
+  double **f = atom->f;
+  const int nlocal = atom->nlocal;
+  double local = 0.0;
+  for (int i = 0; i < nlocal; i++) {
+    if (partner[i] == 0.0) continue;
+    for (int k = 0; k < 3; k++) {
+      local -= vest[i][k] * 0.5 * (force_prev[i][k] + f[i][k]);
+      force_prev[i][k] = f[i][k];
+    }
+  }
+  MPI_Allreduce(&local, &power, 1, MPI_DOUBLE, MPI_SUM, world);
+  work += update->dt * power;
+}
+
 double FixCSPMClamp::compute_scalar()
 {
   return nmirrored;
+}
+
+double FixCSPMClamp::compute_vector(int n)
+{
+  if (n == 0) return nmirrored;
+  if (n == 1) return work;
+  return power;
+}
+
+void FixCSPMClamp::write_restart(FILE *fp)
+{
+  if (comm->me == 0) {
+    const int size = sizeof(double);
+    fwrite(&size, sizeof(int), 1, fp);
+    fwrite(&work, sizeof(double), 1, fp);
+  }
+}
+
+void FixCSPMClamp::restart(char *buf)
+{
+  std::memcpy(&work, buf, sizeof(double));
 }
 
 /* ---------------------------------------------------------------------------------------------
@@ -340,34 +397,39 @@ void FixCSPMClamp::unpack_forward_comm(int n, int first, double *buf)
 void FixCSPMClamp::grow_arrays(int nmax)
 {
   memory->grow(partner, nmax, "cspm/clamp:partner");
+  memory->grow(force_prev, nmax, 3, "cspm/clamp:force_prev");
   vector_atom = partner;
 }
 
 void FixCSPMClamp::copy_arrays(int i, int j, int /*delflag*/)
 {
   partner[j] = partner[i];
+  for (int k = 0; k < 3; k++) force_prev[j][k] = force_prev[i][k];
 }
 
 void FixCSPMClamp::set_arrays(int i)
 {
   partner[i] = 0.0;
+  for (int k = 0; k < 3; k++) force_prev[i][k] = 0.0;
 }
 
 int FixCSPMClamp::pack_exchange(int i, double *buf)
 {
   buf[0] = partner[i];
-  return 1;
+  for (int k = 0; k < 3; k++) buf[1 + k] = force_prev[i][k];
+  return 4;
 }
 
 int FixCSPMClamp::unpack_exchange(int nlocal, double *buf)
 {
   partner[nlocal] = buf[0];
-  return 1;
+  for (int k = 0; k < 3; k++) force_prev[nlocal][k] = buf[1 + k];
+  return 4;
 }
 
 double FixCSPMClamp::memory_usage()
 {
-  return static_cast<double>(atom->nmax) * sizeof(double) +
+  return static_cast<double>(atom->nmax) * 4 * sizeof(double) +
          static_cast<double>(reference.capacity()) * sizeof(double);
 }
 

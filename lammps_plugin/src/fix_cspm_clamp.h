@@ -23,6 +23,12 @@
 // (so restarts and a changed processor layout need no stored state) and migrate with their
 // clamp atoms during a run. A partner must be owned or a ghost on the clamp atom's rank:
 // partners are up to 2 depth away, so in parallel comm_modify cutoff >= 2 depth + skin.
+// Energy: the stress term of the pair style is the adjoint of its velocity gradient, so
+// d(E_s + E_k)/dt = -sum_c v-hat_c . f_c over the mirrored clamp atoms (a fixed clamp has
+// v-hat = 0 and does no work). The fix accumulates that work W (post_force, trapezoidal in f
+// like the leapfrog of the stress: dt v-hat^{n+1/2} . (f^n + f^{n+1})/2; f^n kept per atom, set
+// again by the setup force evaluation) and writes W to restart files: E_s + E_k - W is the
+// conserved total of an inviscid run.
 
 #ifdef FIX_CLASS
 #else
@@ -46,8 +52,13 @@ class FixCSPMClamp : public LAMMPS_NS::Fix {
   int setmask() override;
   void init() override;
   void setup_pre_force(int) override;
+  void setup(int) override;
   void pre_force(int) override;
+  void post_force(int) override;
   double compute_scalar() override;
+  double compute_vector(int) override;
+  void write_restart(FILE *) override;
+  void restart(char *) override;
 
   void grow_arrays(int) override;
   void copy_arrays(int, int, int) override;
@@ -68,7 +79,10 @@ class FixCSPMClamp : public LAMMPS_NS::Fix {
   bool depth_given = false;
   double tolerance = 0.0;     // position match tolerance, 1e-6 h
   double *partner = nullptr;  // per atom: mirror partner ID (as double), 0 = none
+  double **force_prev = nullptr;    // per atom: f^n on a mirrored clamp atom, for the work
   double nmirrored = 0.0;     // global count of mirrored clamp atoms
+  double work = 0.0;          // global: integral of -sum_c v-hat_c . f_c dt, the work of the mirror
+  double power = 0.0;         // global: its rate in the latest step
   bool reported = false;
   CommMode comm_mode = CommMode::VEST;
   std::vector<double> reference;    // reference positions (3 per atom) in the ghost frame
