@@ -700,6 +700,7 @@ class OscillatingPlate(SolidCase):
         tip = ps.info["tip_ids"]
         e = self.out_every
         f = FIX_ID
+        mirror = self.clamp == "mirror"
         return (
             self.header("oscillating cantilever plate")
             + ["read_data data.lmp",
@@ -707,12 +708,13 @@ class OscillatingPlate(SolidCase):
                "group clamp type 2",
                f"group tip id {' '.join(str(i) for i in tip)}"]
             + self.styles("free")
-            + (["fix clamp clamp cspm/clamp x 0.0 hi"] if self.clamp == "mirror" else [])
+            + (["fix clamp clamp cspm/clamp x 0.0 hi"] if mirror else [])
             + [
                 "variable t equal time",
                 "variable tipy equal xcm(tip,y)",
-                f"fix hist all ave/time {e} 1 {e} v_t v_tipy f_{f}[1] f_{f}[2] f_{f}[3] "
-                "file history.dat format ' %.17g'",
+                # with the mirror clamp the last column is its work W: E_s + E_k - W is conserved
+                f"fix hist all ave/time {e} 1 {e} v_t v_tipy f_{f}[1] f_{f}[2] f_{f}[3]"
+                + (" f_clamp[2]" if mirror else "") + " file history.dat format ' %.17g'",
             ]
             + self.thermo(max(1, self.total_steps // 100), " v_tipy")
             + [f"dump d all custom {max(1, self.total_steps // 20)} dump.plate {dump_columns()}",
