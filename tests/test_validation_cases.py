@@ -52,14 +52,12 @@ def test_bar_wave(plugin, tmp_path):
 
 @pytest.mark.slow
 def test_oscillating_plate(plugin, tmp_path):
-    # Known deficiency, measured (docs/pair_cspm_solid.rst, "Known limitations"): with the
-    # case's cspm2 + hourglass 1 the period is 0.2714 s at 5 particles through the thickness
-    # (quick, +6.8%) and 0.2616 s at 10 (Gray's resolution, +3.0%) against 0.2540 s. Of the
-    # quick error, +1.0% is Timoshenko shear (the 2D continuum), +2.0% the cell-centred rows,
-    # and the rest a clamp root about one dx inside the wall (dx/L scaling, measured at L and 2L).
-    _check("oscillating-plate", tmp_path, known_failures={
-        "period": "plate period above the 3% target at 5 particles through the thickness: "
-                  "shear, cell-centred rows and a clamp root one dx inside the wall"})
+    # Measured (docs/pair_cspm_solid.rst, "Known limitations"): with the case's cspm2 +
+    # hourglass 1 and the mirror clamp (fix cspm/clamp) the period is 0.2600 s at 5 particles
+    # through the thickness (quick, +2.4%) and 0.2562 s at 10 (Gray's resolution, +0.9%)
+    # against 0.2540 s; the fixed clamp (v-hat = 0, its root about one dx inside the wall) gave
+    # 0.2714 s (+6.8%) and 0.2617 s (+3.0%).
+    _check("oscillating-plate", tmp_path)
 
 
 @pytest.mark.slow

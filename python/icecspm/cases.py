@@ -611,7 +611,9 @@ class OscillatingPlate(SolidCase):
     """Gray, Monaghan & Swift (2001) cantilever plate, plane strain (physics.md §9.1).
 
     Free part 0 < x < L (type 1, integrated), clamp -L/4 < x < 0 (type 2, same material,
-    not in the fix group: zero velocity, still carries stress).
+    not in the fix group: zero velocity, still carries stress). With clamp = "mirror" (the
+    default) fix cspm/clamp gives the clamp atoms within 3h of the face x = 0 minus the
+    v-hat of their mirror atoms, so the velocity field vanishes on the face.
     """
 
     NAME: ClassVar[str] = "oscillating-plate"
@@ -634,9 +636,12 @@ class OscillatingPlate(SolidCase):
     hourglass: float = param(1.0, "measured: without it cspm2 at dx = 0.002 lost 59% of the "
                              "energy in 2.25 periods to an odd-even mode and the period "
                              "drifted; with C = 1 energy stays within 0.5%", lo=0.0, hi=1.0)
-    clamp: str = param("fixed", "numerical choice, to be measured: fixed (the clamp atoms keep "
-                       "v-hat = 0) or mirror (fix cspm/clamp: v-hat = -v-hat of the mirror atom "
-                       "across the face x = 0 within the kernel support)",
+    clamp: str = param("mirror", "measured: mirror (fix cspm/clamp, v-hat = -v-hat of the mirror "
+                       "atom across the face x = 0 within the kernel support 3h) against fixed "
+                       "(the clamp atoms keep v-hat = 0): period 0.2600 s (+2.4%) vs 0.2714 s "
+                       "(+6.8%) at dx = 0.004, 0.2562 s (+0.9%, 2 periods) vs 0.2617 s (+3.0%) "
+                       "at dx = 0.002; the same energy loss at the zero crossings (1.7% in 5 "
+                       "periods at dx = 0.004); depth 6h gave the same period",
                        choices=("fixed", "mirror"))
     vf: float = param(0.01, "physics.md §9.1: V_f <= 0.01 for the linear check", lo=0.0,
                       hi=0.05, lo_open=True)
