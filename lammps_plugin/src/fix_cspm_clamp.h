@@ -28,7 +28,8 @@
 // v-hat = 0 and does no work). The fix accumulates that work W (post_force, trapezoidal in f
 // like the leapfrog of the stress: dt v-hat^{n+1/2} . (f^n + f^{n+1})/2; f^n kept per atom, set
 // again by the setup force evaluation) and writes W to restart files: E_s + E_k - W is the
-// conserved total of an inviscid run.
+// conserved total of the elastic scheme. W uses the total force on the clamp atoms, so the
+// viscous and hourglass forces on them enter it too (W then drifts; see the doc page).
 
 #ifdef FIX_CLASS
 #else

@@ -717,9 +717,8 @@ class OscillatingPlate(SolidCase):
             + [
                 "variable t equal time",
                 "variable tipy equal xcm(tip,y)",
-                # with the mirror clamp the last column is its work W: E_s + E_k - W is conserved
-                f"fix hist all ave/time {e} 1 {e} v_t v_tipy f_{f}[1] f_{f}[2] f_{f}[3]"
-                + (" f_clamp[2]" if mirror else "") + " file history.dat format ' %.17g'",
+                f"fix hist all ave/time {e} 1 {e} v_t v_tipy f_{f}[1] f_{f}[2] f_{f}[3] "
+                "file history.dat format ' %.17g'",
             ]
             + self.thermo(max(1, self.total_steps // 100), " v_tipy")
             + [f"dump d all custom {max(1, self.total_steps // 20)} dump.plate {dump_columns()}",

@@ -159,9 +159,6 @@ def validate_oscillating_plate(resolution: str = "quick", out="runs/validate", n
     res = run_case(case, out / "run", nprocs=nprocs, progress=progress)
     h = analysis.read_history(out / "run" / "history.dat")
     t, tipy, etot = h[:, 1], h[:, 2], h[:, 5]
-    mirror = h.shape[1] > 6    # fix cspm/clamp: the work W of the mirror is the last column
-    if mirror:
-        etot = etot - h[:, 6]
     ydisp = tipy - tipy[0]
     cr = analysis.zero_crossings(t[1:], ydisp[1:])
     T = analysis.period_from_crossings(cr)
@@ -175,9 +172,7 @@ def validate_oscillating_plate(resolution: str = "quick", out="runs/validate", n
             "omega^2 = E H^2 k^4/(12 rho (1-nu^2)), kL = 1.8751 (physics.md §9.1), case's "
             "E, nu, rho, L, H", 0.03, resolution),
         Row("oscillating-plate", "total energy after 5 periods / initial", e5 / e0, 1.0,
-            "validation.md B: >= 90% with the default dissipation"
-            + (" (E_s + E_k - W, W the work of the mirror clamp)" if mirror else ""), 0.9,
-            resolution, kind="min"),
+            "validation.md B: >= 90% with the default dissipation", 0.9, resolution, kind="min"),
     ]
     details = {"period": T, "reference_period": Tref, "crossings": cr.tolist(),
                "energy_initial": e0, "kinetic_initial_python": ke0, "energy_at_5T": e5,
@@ -193,7 +188,7 @@ def validate_oscillating_plate(resolution: str = "quick", out="runs/validate", n
     a1.set_title(f"oscillating plate: T = {T:.4f} s (analytic {Tref:.4f} s)")
     a2.plot(t, h[:, 3], label="strain")
     a2.plot(t, h[:, 4], label="kinetic")
-    a2.plot(t, etot, label="total - mirror work" if mirror else "total")
+    a2.plot(t, etot, label="total")
     a2.set_xlabel("t [s]")
     a2.set_ylabel("energy [J/m]")
     a2.legend()
