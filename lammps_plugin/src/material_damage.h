@@ -15,7 +15,9 @@
 // particle stands for the material out to the free surface dx/2 beyond it; where the stress
 // varies across the sheet (bending: the outer row of n sits at (1 - 1/n) of the half
 // thickness) its centre value understates the surface stress. fails_at checks the linearised
-// field sigma_i + G d at an offset d (the pair style passes dx/2 along the outward normal).
+// field sigma_i + G d at an offset d (the pair style passes dx/2 along the outward normal,
+// for atoms whose stress doubled would fail: in bending of n >= 2 rows the surface stress is
+// n/(n - 1) <= 2 times the outer row's).
 // Header-only, no LAMMPS dependency.
 
 #ifndef ICECSPM_MATERIAL_DAMAGE_H
@@ -58,6 +60,16 @@ struct DruckerPrager {
     dev[ZZ] -= mean;
     const double j2 = 0.5 * sym_double_dot(dev);
     return std::sqrt(j2) + alpha * i1 - cohesion;
+  }
+
+  // failure of factor x sigma: F + k and sigma_1 are homogeneous of degree 1 in sigma, so this
+  // is F(sigma) >= -(1 - 1/factor) k or sigma_1 >= sigma_t / factor (a cheap bound that rules
+  // out failure of any stress at most factor x sigma)
+  bool fails_within_factor(const double sigma[6], double factor) const
+  {
+    double scaled[6];
+    for (int c = 0; c < 6; c++) scaled[c] = factor * sigma[c];
+    return fails(scaled);
   }
 
   // failure of the linearised stress field sigma + G d at the offset d from the atom,

@@ -1484,7 +1484,7 @@ void PairCSPMSolid::update_damage()
     double trial[6];
     degraded_stress(stress[i], materials[type[i]].pressure(rho[i]), 0.0, plane_stress, trial);
     bool fails = drucker_prager.fails(trial);
-    if (!fails && damage_onset == DamageOnset::SURFACE) {
+    if (!fails && damage_onset == DamageOnset::SURFACE && drucker_prager.fails_within_factor(trial, 2.0)) {
       double G[6][3], offset[3];
       if (stress_gradient(i, G, offset)) fails = drucker_prager.fails_at(trial, G, domain->dimension, offset);
     }

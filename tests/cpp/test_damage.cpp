@@ -42,6 +42,16 @@ int main()
   const double biaxial_above[6] = {equibiaxial * just_above, equibiaxial * just_above, 0, 0, 0, 0};
   check(!dp.fails(biaxial_below) && dp.fails(biaxial_above), "equibiaxial tension at 2 sc st / (3 sc - st)");
 
+  // the doubling bound: F + k and sigma_1 are homogeneous of degree 1
+  const double half_tension_below[6] = {0.5 * sigma_t * just_below, 0, 0, 0, 0, 0};
+  const double half_tension_above[6] = {0.5 * sigma_t * just_above, 0, 0, 0, 0, 0};
+  check(!dp.fails_within_factor(half_tension_below, 2.0) && dp.fails_within_factor(half_tension_above, 2.0),
+        "fails_within_factor 2 at sigma_t / 2");
+  const DruckerPrager cutoff = DruckerPrager::fit(sigma_t, sigma_c, true);
+  const double biaxial_quarter[6] = {0.5 * sigma_t * just_above, 0.125 * sigma_t, 0, 0, 0, 0};
+  check(!dp.fails_within_factor(biaxial_quarter, 2.0) && cutoff.fails_within_factor(biaxial_quarter, 2.0),
+        "fails_within_factor with the Rankine cut-off at sigma_1 = sigma_t / 2");
+
   // bending: sigma_xx = kappa y across a sheet of n rows, spacing dx; outer row at y_n
   const int rows = 4;
   const double dx = 0.25, half_thickness = 0.5 * rows * dx, y_outer = half_thickness - 0.5 * dx;
