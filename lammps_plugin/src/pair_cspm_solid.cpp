@@ -131,7 +131,7 @@ void PairCSPMSolid::settings(int narg, char **arg)
   contact_damping = 0.0;
   stretch_given = 0.0;
   // off: it removes the odd-even mode (measured: largest bond stretch in uniaxial tension 1.99
-  // -> 1.03 x nominal) but costs 2.5-7x the CPU time; the quadratic fit leaves bending alone
+  // -> 1.03 x nominal) but costs 2.8-3.2x the CPU time (docs/performance.md); the quadratic fit leaves bending alone
   hourglass_coeff = 0.0;
   hourglass_fit = HourglassFit::QUADRATIC;
   bool rankine = false;
