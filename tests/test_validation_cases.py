@@ -93,7 +93,7 @@ def test_foundation_beam(plugin, tmp_path):
 @pytest.mark.slow
 def test_icebreaking(plugin, tmp_path):
     # Known deviation, measured: at 3 m/s the sheet breaks dynamically, closer to the slope
-    # than the static Eq. 7 (pieces of 3.75 and 4.75 m against 7.49 m at the quick
+    # than the static Eq. 7 (pieces of 4.25 and 5.5 m against 7.49 m at the quick
     # parameters; 2.5 and 4.5 m with onset centre and the time step before 2026-12-15).
     _check("icebreaking", tmp_path, nprocs=2, known_failures={
         "mean piece length [m]": "dynamic breaking at 3 m/s: pieces shorter than the static "
