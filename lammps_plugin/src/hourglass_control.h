@@ -174,20 +174,11 @@ template <int DIM, int TERMS>
 inline void hourglass_basis_of_scaled(const double p[3], double q[kMaxHourglassTerms])
 {
   static_assert(TERMS == DIM || TERMS == (DIM == 2 ? 5 : 9), "terms of a linear or quadratic fit");
-  for (int a = 0; a < DIM; a++) q[a] = p[a];
-  if (TERMS == DIM) return;
-  if (DIM == 2) {
-    q[2] = p[0] * p[0];
-    q[3] = p[0] * p[1];
-    q[4] = p[1] * p[1];
+  if (TERMS == DIM) {
+    for (int a = 0; a < DIM; a++) q[a] = p[a];
     return;
   }
-  q[3] = p[0] * p[0];
-  q[4] = p[1] * p[1];
-  q[5] = p[2] * p[2];
-  q[6] = p[0] * p[1];
-  q[7] = p[0] * p[2];
-  q[8] = p[1] * p[2];
+  quadratic_basis(p, DIM, q);
 }
 
 // The map as HourglassFitter::solve stores it, H = N M^{-1}, from N (its first `rows` rows; the
