@@ -1,9 +1,11 @@
 #!/usr/bin/env python3
 # SPDX-License-Identifier: GPL-2.0-only
 """Static breaking length and force of the level-ice case (paper Eqs. 6-7, Table 1) beside
-the paper's printed 3.93 m / "103 N", with the horizontal force on the slope (Eqs. 1-2).
+the paper's printed 3.93 m / "103 N", the first crack with the ice's inertia at slope speeds,
+and the horizontal force on the slope (Eqs. 1-2).
 
     python analysis/breaking_length.py [--sigma-f PA] [--mu MU ...] [--thickness M]
+                                       [--speed V ...] [--ramp S]
 """
 
 from __future__ import annotations
@@ -32,6 +34,12 @@ def main(argv=None) -> int:
                    help="hull-ice friction coefficients for F_h/F_v (default 0 0.05 0.1 0.15)")
     p.add_argument("--thickness", type=float, default=t["ice_thickness_m"],
                    help=f"ice thickness [m] (default Table 1: {t['ice_thickness_m']})")
+    p.add_argument("--speed", type=float, nargs="+", default=[0.3, 1.0, t["slope_speed_m_s"]],
+                   help="slope speeds [m/s] for the dynamic first crack (default 0.3 1 and "
+                   f"Table 1's {t['slope_speed_m_s']:g})")
+    p.add_argument("--ramp", type=float, default=0.25,
+                   help="time [s] the slope takes from rest to speed (default 0.25, the "
+                   "icebreaking case's ramp_time)")
     a = p.parse_args(argv)
     E, nu, rho_w = t["E_Pa"], t["nu"], t["rho_water"]
     printed = li["analytic_breaking_length_printed_m"]
@@ -53,6 +61,15 @@ def main(argv=None) -> int:
           f"{analytic.breaking_force(a.sigma_f, a.thickness, l_fit) / 1e3:>17.2f}")
     print(f"(paper SPH: {li['sph_breaking_length_elastic_foundation_m']} m elastic foundation, "
           f"{li['sph_breaking_length_sph_water_m']} m SPH water)\n")
+    print(f"First crack with the ice's inertia (analytic.dynamic_breaking: the edge follows "
+          f"the {t['slope_angle_deg']:g} deg slope from rest, ramp {a.ramp:g} s), beam E:")
+    print(f"{'speed [m/s]':>12}{'x [m]':>9}{'x / Eq.7':>10}{'F_v [kN/m]':>12}{'t [s]':>8}")
+    for v in a.speed:
+        dyn = analytic.dynamic_breaking(refs[0].EI, refs[0].k, t["rho_ice"] * a.thickness,
+                                        a.sigma_f, a.thickness, v, t["slope_angle_deg"], a.ramp)
+        print(f"{v:>12.3g}{dyn.length:>9.3f}{dyn.length / refs[0].breaking_length:>10.3f}"
+              f"{dyn.edge_force / 1e3:>12.2f}{dyn.time:>8.3f}")
+    print()
     print(f"Horizontal force on the {t['slope_angle_deg']:g} deg slope, F_h = F_v (sin a + mu "
           "cos a)"
           "/(cos a - mu sin a):")

@@ -45,6 +45,11 @@ def test_breaking_length_script():
         assert s in out, s
     r2 = _script("breaking_length.py", "--sigma-f", "2.4e6", "--mu", "0.1")
     assert "65.02" in r2.stdout and "63.50" in r2.stdout and "0.594" in r2.stdout
+    # a slow slope: the dynamic first crack at Eq. 7's x* (ratio column within 1%, the
+    # tolerance of tests/test_analytic_ice.py's static-limit test; measured 0.04%)
+    r3 = _script("breaking_length.py", "--sigma-f", "2.4e6", "--speed", "0.3")
+    row = next(line.split() for line in r3.stdout.splitlines() if line.split()[:1] == ["0.3"])
+    assert abs(float(row[2]) - 1.0) < 0.01, r3.stdout
 
 
 def test_immersion_reference_script():

@@ -198,3 +198,52 @@ def test_level_ice_breaking_table1():
     assert plate.breaking_force == pytest.approx(26.46e3, abs=6)
     assert beam.l == pytest.approx(13.493, abs=1e-3) and beam.inv_lambda == pytest.approx(19.083,
                                                                                          abs=1e-3)
+
+
+# ---------------------------------------------------------------- dynamic breaking
+def _dynamic(E_mod=E, sigma=2.4e6, speed=3.0, **kw):
+    return a.dynamic_breaking(a.flexural_rigidity(E_mod, H), a.foundation_modulus(RHO_W),
+                              RHO_I * H, sigma, H, speed, 25.0, 0.25, **kw)
+
+
+def test_dynamic_breaking_slow_slope_is_eqs_6_and_7():
+    # A slope at 0.1 m/s loads the sheet 20x slower than its heave period: the static limit.
+    # Tolerance 1%: the grid (x*/100, parabolic vertex) and the residual inertia (measured
+    # 0.1% on the length, 0.5% on the force).
+    ref = a.level_ice_breaking(E, NU, H, RHO_W, 2.4e6)
+    # a beam of 10 x* instead of the default 40 (4x faster; static limit: e^(-lambda L) ~ 1e-10)
+    r = _dynamic(speed=0.1, beam_length=10.0 * ref.breaking_length)
+    assert r.quasi_static == pytest.approx(ref.breaking_length, rel=1e-12)
+    assert r.length == pytest.approx(ref.breaking_length, rel=0.01)
+    assert r.edge_force == pytest.approx(ref.breaking_force, rel=0.01)
+    # Hetenyi's edge deflection 2 P lambda / k at Eq. 6's force, reached by the slope's
+    # travel v (t - ramp/2) at the crack time
+    w0 = 2.0 * ref.breaking_force / (ref.inv_lambda * ref.k)
+    assert r.edge_deflection == pytest.approx(w0, rel=0.01)
+    assert r.time == pytest.approx(0.125 + w0 / (0.1 * math.tan(math.radians(25.0))), rel=0.01)
+
+
+def test_dynamic_breaking_similarity_and_convergence():
+    # E/16 with sigma/4 halves every length (x* ~ E^1/4) and keeps deflection and time: the
+    # quick icebreaking case's scaling (floating.SRC_QUICK_ICE), exact up to round-off
+    full, quick = _dynamic(), _dynamic(E_mod=E / 16.0, sigma=2.4e6 / 4.0)
+    assert quick.length == pytest.approx(full.length / 2.0, rel=1e-9)
+    assert quick.time == pytest.approx(full.time, rel=1e-9)
+    # at 3 m/s a finer grid and step move the crack by < 2% (measured 1%)
+    fine = _dynamic(spacing=full.quasi_static / 200.0, dt=0.5 * 0.05 / math.sqrt(
+        (a.flexural_rigidity(E, H) * (2 * math.pi / full.quasi_static) ** 4
+         + a.foundation_modulus(RHO_W)) / (RHO_I * H)))
+    assert fine.length == pytest.approx(full.length, rel=0.02)
+
+
+@pytest.mark.parametrize("kw,match", [({"speed": 0.0}, "speed"), ({"ramp_time": -1.0}, "ramp"),
+                                      ({"slope_angle_deg": 90.0}, "slope_angle"),
+                                      ({"beam_length": 0.1}, "nodes"),
+                                      ({"t_max": 0.01}, "no crack")])
+def test_dynamic_breaking_bad_input(kw, match):
+    args = dict(EI=a.flexural_rigidity(E, H), k=a.foundation_modulus(RHO_W),
+                mass_per_length=RHO_I * H, sigma_f=2.4e6, h=H, speed=3.0, slope_angle_deg=25.0,
+                ramp_time=0.25)
+    args.update(kw)
+    with pytest.raises(IcecspmError, match=match):
+        a.dynamic_breaking(**args)

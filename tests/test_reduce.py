@@ -260,3 +260,38 @@ def test_zero_crossing_period_unbiased_by_a_fractional_last_cycle():
     assert reduce.period_zero_crossings(t, y) == pytest.approx(T, rel=1e-4)
     assert reduce.period_zero_crossings(t, y, centre=3.0) == pytest.approx(T, rel=1e-5)
     assert reduce.period_zero_crossings(t, y, centre=10.0) is None
+
+
+def test_intact_front_and_breaking_events():
+    # a 10-column sheet (x = 0..9), column 9 anchored; fragment ids per frame
+    x0 = np.column_stack([np.arange(10.0), np.zeros(10), np.zeros(10)])
+    anchored = np.arange(10) == 9
+    sheet = ~anchored
+    intact = np.ones(10, int)
+    crushed_edge = intact.copy()
+    crushed_edge[0] = 0                          # the edge atom crushed: front moves by 1
+    cracked = crushed_edge.copy()
+    cracked[1:4] = 2                             # a piece cut off at x = 4
+    assert reduce.intact_front(intact, x0, anchored, sheet) == 0.0
+    assert reduce.intact_front(crushed_edge, x0, anchored, sheet) == 1.0
+    assert reduce.intact_front(cracked, x0, anchored, sheet) == 4.0
+    assert reduce.intact_front(np.r_[np.ones(9, int), 3], x0, anchored, sheet) is None
+    with pytest.raises(IcecspmError, match="one entry per atom"):
+        reduce.intact_front(intact[:5], x0, anchored, sheet)
+    ahead = cracked.copy()
+    ahead[4:7] = 3                               # a second crack at x = 7, away from contact
+    fronts = [reduce.intact_front(f, x0, anchored, sheet)
+              for f in (intact, crushed_edge, cracked, ahead)]
+    summary = reduce.breaking_events([0.0, 1.0, 2.0, 3.0], fronts,
+                                     [True, True, False, False], min_jump=1.5)
+    assert [(e.time, e.length, e.at_structure) for e in summary.events] == [
+        (2.0, 3.0, True), (3.0, 3.0, False)]      # the crushed atom is not a crack
+    assert summary.mean_length == 3.0 and summary.first.time == 2.0
+    assert len(summary.ahead) == 1 and summary.to_dict()["count_at_structure"] == 1
+    assert reduce.breaking_events([0.0, 1.0], [0.0, 4.0], [True, True], 1.0).mean_length == 4.0
+    none = reduce.breaking_events([0.0], [0.0], [False], 1.0)
+    assert none.mean_length is None and none.first is None
+    with pytest.raises(IcecspmError, match="same length"):
+        reduce.breaking_events([0.0, 1.0], [0.0], [True], 1.0)
+    with pytest.raises(IcecspmError, match="min_jump"):
+        reduce.breaking_events([0.0], [0.0], [True], 0.0)

@@ -92,9 +92,9 @@ def test_foundation_beam(plugin, tmp_path):
 
 @pytest.mark.slow
 def test_icebreaking(plugin, tmp_path):
-    # Known deviation, measured: at 3 m/s the sheet breaks dynamically, closer to the slope
-    # than the static Eq. 7 (pieces of 4.25 and 5.5 m against 7.49 m at the quick
-    # parameters; 2.5 and 4.5 m with onset centre and the time step before 2026-12-15).
-    _check("icebreaking", tmp_path, nprocs=2, known_failures={
-        "mean piece length [m]": "dynamic breaking at 3 m/s: pieces shorter than the static "
-                                 "breaking length of Eq. 7"})
+    # Measured (2 ranks, 75 m sheet, 4.5 s): the first crack 8.75 m from the edge (the
+    # dynamic beam 8.04 m, +8.8%; Eq. 7's static 7.49 m, +16.8%, an info row), then a second
+    # crack 5.25 m further on 0.33 s later, released by the first (the slope not touching);
+    # mean 7.0 m against Eq. 7's 7.49 m (-6.6%).  The same two cracks on 1 rank and in 10 s
+    # runs; later cracks in those runs were chaotic (docs/python_workflow.md).
+    _check("icebreaking", tmp_path, nprocs=2)

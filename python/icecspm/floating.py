@@ -19,6 +19,7 @@ from dataclasses import dataclass
 from typing import ClassVar
 
 import numpy as np
+from scipy.spatial import cKDTree
 
 from pathlib import Path
 
@@ -384,14 +385,19 @@ class Icebreaking(FloatingSheet):
     RESOLUTION_DEFAULTS: ClassVar[dict] = {
         "quick": {},
         "paper": {"E": 4.0e9, "sigma_t": 2.4e6, "sigma_c": 4.0e6, "n_thick": 10,
-                  "sheet_length": 100.0, "alpha": 5.0, "beta": 5.0, "run_time": 15.0},
+                  "sheet_length": 100.0, "alpha": 5.0, "beta": 5.0, "run_time": 15.0,
+                  "frames": 150},
     }
 
     E: float = param(4.0e9 / 16.0, SRC_QUICK_ICE, lo=0.0, lo_open=True)
     sigma_t: float = param(2.4e6 / 4.0, SRC_QUICK_ICE, lo=0.0, lo_open=True)
     sigma_c: float = param(4.0e6 / 4.0, SRC_QUICK_ICE, lo=0.0, lo_open=True)
-    sheet_length: float = param(45.0, "numerical choice (quick): 12 m of travel + 3 breaking "
-                                "lengths + the damping zone (paper: Table 1's 100 m)",
+    sheet_length: float = param(75.0, "measured (quick): at 45 m the sheet cracked 4 m in front "
+                                "of the absorbing zone 1 s after the first crack (the flexural "
+                                "wave of that crack reflected by the zone and the clamp; the "
+                                "beam model of analytic.dynamic_breaking run on, without the "
+                                "slope, puts 1.43 x the breaking moment there); at 75 m no such "
+                                "crack in the run (paper: Table 1's 100 m)",
                                 lo=0.0, lo_open=True)
     alpha: float = param(1.0, "quick: style default 1 (Table 1's alpha_Pi = 5 at the paper "
                          "resolution; it cuts the stable time step 2.3x)", lo=0.0)
@@ -434,7 +440,9 @@ class Icebreaking(FloatingSheet):
                              lo=0.0)
     run_time: float = param(4.5, "numerical choice (quick): 13 m of travel, about two "
                             "breaking cycles at the quick breaking length", lo=0.0, lo_open=True)
-    frames: int = param(30, "numerical choice: dump frames over the run", lo=2)
+    frames: int = param(90, "measured: frames 0.05 s apart (quick), so that two cracks fall in "
+                        "different frames (the second crack came 0.33 s after the first; two "
+                        "cracks between frames would read as one piece)", lo=2)
     dt_factor: float = param(0.5, "measured: contact and crushing at the slope raise the "
                              "velocity divergence; 0.8 x the estimate was exceeded during "
                              "the run", lo=0.0, hi=1.0, lo_open=True)
@@ -623,23 +631,25 @@ class Icebreaking(FloatingSheet):
         return x_face - self.contact_height / math.tan(self.angle) + moved
 
     def pieces(self, frame, t: float | None = None) -> tuple[reduce.PieceSummary, int]:
-        """Ice pieces broken off by the slope in a dump frame with c_frag (at time t), and
-        the number of other solid pieces (cracked off ahead of the slope).
+        """Ice pieces in a dump frame with c_frag (at time t), and the number of other solid
+        pieces (cracked off ahead of the slope): what the broken ice looks like at that time,
+        after the pieces have broken again on the slope (:meth:`breaking` gives the lengths
+        they were cut at).
 
         A piece is a fragment of ice atoms (type 1) not connected to the zone, the clamp or
         the structure that is solid, i.e. holds at least half the atoms of the sheet section
         it spans (crushed rubble and strings of particles do not count), and that the slope
         has reached: it starts (initially) before the face's waterline at time t. Lengths
         are measured in the initial configuration (x extent + dx), so a rotated or
-        submerged piece keeps its length."""
+        submerged piece keeps its length.  Crushed atoms: type 1 atoms with fragment id 0."""
         ids = frame["id"].astype(int)
         types = frame["type"].astype(int)
-        labels = frame["c_frag"].astype(int).copy()
-        attached = set(labels[types != 1].tolist())
-        labels[np.isin(labels, list(attached)) | (types != 1)] = 0
+        labels = frame["c_frag"].astype(int)
+        attached = np.isin(labels, np.setdiff1d(labels[types != 1], [0]))
+        free_ice = (types == 1) & ~attached
         x0 = self.particles().x[ids - 1]
-        found = reduce.pieces_from_fragments(labels, x0, min_atoms=2 * self.n_thick,
-                                             extent=self.dx)
+        found = reduce.pieces_from_fragments(labels[free_ice], x0[free_ice],
+                                             min_atoms=2 * self.n_thick, extent=self.dx)
         solid = [p for p in found.pieces if p.n_atoms >= 0.5 * self.n_thick * p.length / self.dx]
         reach = self.waterline_reach(self.run_time if t is None else t)
         reached = tuple(p for p in solid if p.x_min < reach)
@@ -648,18 +658,62 @@ class Icebreaking(FloatingSheet):
                                       + len(found.pieces) - len(solid))
         return summary, len(solid) - len(reached)
 
+    def breaking(self, frames) -> reduce.BreakingSummary:
+        """The cracks of the intact sheet over the dump frames: the front of the ice still
+        connected to the clamp (initial x), which jumps by the piece length when the sheet
+        cracks (crushing moves it one particle at a time), and whether the structure touched
+        the intact sheet (within 1.5 dx) in the frame before.  The jump is the breaking
+        length: where the crack formed, measured from the edge the slope was loading."""
+        x0 = self.particles().x
+        times, fronts, contacts = [], [], []
+        for fr in frames:
+            ids = fr["id"].astype(int)
+            types = fr["type"].astype(int)
+            labels = fr["c_frag"].astype(int)
+            sheet = np.isin(types, (1, 4))
+            front = reduce.intact_front(labels, x0[ids - 1], types == 3, sheet)
+            touching = False
+            if front is not None:
+                held = np.setdiff1d(np.unique(labels[types == 3]), [0])
+                intact = sheet & np.isin(labels, held)
+                pos = np.column_stack([fr["x"], fr["y"]])
+                tree = cKDTree(pos[intact])
+                touching = bool(np.isfinite(tree.query(pos[types == 2],
+                                                       distance_upper_bound=1.5 * self.dx)[0]
+                                            ).any())
+            times.append(fr.step * self.dt)
+            fronts.append(front)
+            contacts.append(touching)
+        return reduce.breaking_events(times, fronts, contacts, min_jump=3.0 * self.dx)
+
+    def dynamic_reference(self) -> analytic.DynamicBreaking:
+        """Where this sheet first cracks under the slope with the ice's inertia (the beam
+        model of :func:`analytic.dynamic_breaking` on this case's E I, k, rho_i h, sigma_t,
+        speed, angle and ramp), beside Eq. 7's static x*."""
+        beam = self.breaking_reference()
+        return analytic.dynamic_breaking(beam.EI, beam.k, self.rho0 * self.thickness,
+                                         self.sigma_t, self.thickness, self.speed,
+                                         self.slope_angle, self.ramp_time)
+
     def evaluate(self, run_dir) -> tuple[list[Row], dict]:
-        """Rows and details of a finished run: piece lengths against Eq. 7, forces against
-        Eqs. 1-2 and 6, the force period against piece length / speed, the paper's figures."""
+        """Rows and details of a finished run: breaking lengths against Eq. 7 and the
+        dynamic beam, forces against Eqs. 1-2 and 6, the force period against breaking
+        length / speed, the pieces of the last frame, the paper's figures."""
         run_dir = Path(run_dir)
         h = analysis.read_history_columns(run_dir / "forces.dat")
         frames = read_frames(run_dir / "dump.ice", allow_truncated=True)
         beam, plate = self.breaking_reference(), self.breaking_reference(plate=True)
+        dynamic = self.dynamic_reference()
         t, fh, fv = h["v_t"], h["v_Fh"], h["v_Fv"]
         t_last = frames[-1].step * self.dt
+        cracks = self.breaking(frames)
         summary, ahead = self.pieces(frames[-1], t_last)
         contact = fv > 0.05 * max(float(fv.max()), 1e-30)
-        details = {"pieces": summary.to_dict(), "pieces_ahead_of_the_slope": ahead,
+        details = {"breaking": cracks.to_dict(), "pieces": summary.to_dict(),
+                   "pieces_ahead_of_the_slope": ahead,
+                   "dynamic_breaking": {"length": dynamic.length, "time": dynamic.time,
+                                        "edge_force": dynamic.edge_force,
+                                        "edge_deflection": dynamic.edge_deflection},
                    "waterline_reach": self.waterline_reach(t_last), "time_end": float(t[-1]),
                    "peak_Fv": float(fv.max()), "peak_Fh": float(fh.max()),
                    "mean_Fh": float(fh.mean()), "mean_Fv": float(fv.mean()),
@@ -667,17 +721,32 @@ class Icebreaking(FloatingSheet):
         eq7 = (f"Eq. 7 x* = pi/(4 lambda), lambda = (k/(4EI))^(1/4), with this run's E = "
                f"{self.E:.4g} Pa, h = {self.thickness:.4g} m, rho_w g (physics.md §6.1)")
         res = self.resolution
-        rows = [Row(self.NAME, "pieces broken off by the slope", summary.count, None,
-                    f"fragment IDs of the last frame (t = {t_last:.3g} s)", 0.0, res,
-                    kind="info"),
-                Row(self.NAME, "pieces cracked off ahead of the slope", ahead, None,
-                    "fragment IDs of the last frame: solid pieces the slope has not reached "
-                    "(cracks away from the contact)", 0.0, res, kind="info"),
-                Row(self.NAME, "mean piece length [m]", summary.mean_length,
+        frames_src = f"front of the intact sheet in {len(frames)} dump frames"
+        first, mean = cracks.first, cracks.mean_length
+        first_length = first.length if first is not None else None
+        dyn_src = (f"beam on the foundation with the ice's inertia, its edge pushed down by "
+                   f"the slope at {self.speed:g} m/s after a {self.ramp_time:g} s ramp "
+                   f"(analytic.dynamic_breaking; its static limit is Eq. 7); tolerance as "
+                   f"Eq. 7's (validation.md D)")
+        rows = [Row(self.NAME, "cracks of the sheet", len(cracks.events), None,
+                    f"{frames_src}: {len(cracks.at_structure)} with the slope touching it, "
+                    f"{len(cracks.ahead)} ahead of it", 0.0, res, kind="info"),
+                Row(self.NAME, "first crack: breaking length [m]", first_length,
+                    dynamic.length, dyn_src, 0.10, res),
+                Row(self.NAME, "first crack: breaking length vs Eq. 7 [m]", first_length,
+                    beam.breaking_length, eq7 + "; static (shown beside the dynamic beam)",
+                    0.0, res, kind="info"),
+                Row(self.NAME, "mean breaking length over the cracks [m]", mean,
                     beam.breaking_length, eq7, 0.10, res),
-                Row(self.NAME, "mean piece length vs Eq. 7 with E/(1-nu^2) [m]",
-                    summary.mean_length, plate.breaking_length, "physics.md §6.2 plate "
-                    "modulus (shown beside the beam value)", 0.0, res, kind="info"),
+                Row(self.NAME, "mean breaking length vs Eq. 7 with E/(1-nu^2) [m]", mean,
+                    plate.breaking_length, "physics.md §6.2 plate modulus (shown beside the "
+                    "beam value)", 0.0, res, kind="info"),
+                Row(self.NAME, "pieces in the last frame (broken again on the slope)",
+                    summary.count, None, f"fragment IDs at t = {t_last:.3g} s", 0.0, res,
+                    kind="info"),
+                Row(self.NAME, "mean piece length in the last frame [m]", summary.mean_length,
+                    beam.breaking_length, "fragment IDs (pieces reached by the slope); "
+                    "shown beside Eq. 7", 0.0, res, kind="info"),
                 Row(self.NAME, "peak vertical force on the slope [N/m]", float(fv.max()),
                     beam.breaking_force, f"Eq. 6 (static breaking load at sigma_f = sigma_t "
                     f"= {self.sigma_t:.4g} Pa; the run is dynamic)", 0.0, res, kind="info")]
@@ -692,9 +761,9 @@ class Icebreaking(FloatingSheet):
         after = t > self.approach_time
         period = reduce.period_autocorrelation(t[after], fv[after]) if np.any(after) else None
         details["force_period"] = period
-        if period is not None and summary.count:
+        if period is not None and mean is not None:
             rows.append(Row(self.NAME, "period of the vertical force [s]", period,
-                            summary.mean_length / self.speed, "mean piece length / speed "
+                            mean / self.speed, "mean breaking length / speed "
                             "(validation.md D: one breaking cycle per piece)", 0.15, res))
         paper = analysis.paper_reference()["level_ice_results"]
         rows += [Row(self.NAME, "paper: analytic breaking length as printed [m]",

@@ -54,6 +54,10 @@ __all__ = [
     "Piece",
     "PieceSummary",
     "pieces_from_fragments",
+    "intact_front",
+    "BreakingEvent",
+    "BreakingSummary",
+    "breaking_events",
     "FlexuralResult",
     "flexural_strength_from_load_curve",
 ]
@@ -576,6 +580,100 @@ def pieces_from_fragments(fragment_ids, positions, *, min_atoms: int = 2, axis: 
     pieces.sort(key=lambda q: (q.x_min, q.label))
     return PieceSummary(pieces=tuple(pieces), crushed_atoms=crushed, ignored_fragments=ignored,
                         excluded_largest=largest)
+
+
+# ====================================================================== breaking events
+def intact_front(fragment_ids, initial_positions, anchored, sheet, *, axis: str = "x"
+                 ) -> float | None:
+    """Front of the intact sheet in one frame: the smallest initial coordinate along ``axis``
+    of the ``sheet`` atoms whose fragment also holds an ``anchored`` atom (the fixed far end);
+    None when no sheet atom is still connected to it.
+
+    Measured on initial positions, the front moves only when the sheet loses atoms at its
+    edge: one by one when they crush (fragment id 0), by a whole piece when it cracks."""
+    if axis not in AXES:
+        raise IcecspmError(f"axis must be one of x, y, z, got {axis!r}")
+    lab = np.asarray(fragment_ids).astype(np.int64)
+    p = _positions(initial_positions)
+    anchored, sheet = np.asarray(anchored, dtype=bool), np.asarray(sheet, dtype=bool)
+    if not (lab.shape == anchored.shape == sheet.shape == (len(p),)):
+        raise IcecspmError(f"fragment ids, anchored and sheet masks must have one entry per "
+                           f"atom ({len(p)}), got {lab.shape}, {anchored.shape}, {sheet.shape}")
+    held = np.setdiff1d(np.unique(lab[anchored]), [0])
+    connected = sheet & np.isin(lab, held)
+    if not np.any(connected):
+        return None
+    return float(p[connected, AXES.index(axis)].min())
+
+
+@dataclass(frozen=True)
+class BreakingEvent:
+    """One crack of the intact sheet: the time of the first frame that shows it, the front
+    before (previous frame) and after, and whether the structure touched the intact sheet in
+    the frame before (a crack at the structure) or not (a crack ahead of it)."""
+
+    time: float
+    front_before: float
+    front_after: float
+    at_structure: bool
+
+    @property
+    def length(self) -> float:
+        """The piece the crack cut off, front to crack [m]: the breaking length."""
+        return self.front_after - self.front_before
+
+
+@dataclass(frozen=True)
+class BreakingSummary:
+    events: tuple[BreakingEvent, ...]
+
+    @property
+    def at_structure(self) -> tuple[BreakingEvent, ...]:
+        return tuple(e for e in self.events if e.at_structure)
+
+    @property
+    def ahead(self) -> tuple[BreakingEvent, ...]:
+        return tuple(e for e in self.events if not e.at_structure)
+
+    @property
+    def first(self) -> BreakingEvent | None:
+        return self.events[0] if self.events else None
+
+    @property
+    def mean_length(self) -> float | None:
+        """Mean length of the pieces cut off the sheet, over all its cracks (None without)."""
+        return float(np.mean([e.length for e in self.events])) if self.events else None
+
+    def to_dict(self) -> dict:
+        return {"mean_length": self.mean_length, "count": len(self.events),
+                "count_at_structure": len(self.at_structure), "count_ahead": len(self.ahead),
+                "events": [{"time": e.time, "front_before": e.front_before,
+                            "front_after": e.front_after, "length": e.length,
+                            "at_structure": e.at_structure} for e in self.events]}
+
+
+def breaking_events(times, fronts, contacts, min_jump: float) -> BreakingSummary:
+    """Cracks of a sheet from its front over the frames of a run (:func:`intact_front`): a
+    crack is an advance of more than ``min_jump`` between two frames (crushing removes the
+    edge atoms a few at a time: choose min_jump above what crushes in one frame interval).
+    ``contacts[k]``: the structure touched the intact sheet in frame k.  Frames whose front
+    is None (nothing connected any more) end the record."""
+    t = np.asarray(times, dtype=float)
+    c = np.asarray(contacts, dtype=bool)
+    fronts = list(fronts)
+    if not (len(t) == len(fronts) == len(c)):
+        raise IcecspmError(f"times, fronts and contacts must have the same length, got "
+                           f"{len(t)}, {len(fronts)}, {len(c)}")
+    if not (math.isfinite(min_jump) and min_jump > 0):
+        raise IcecspmError(f"min_jump must be a finite number > 0, got {min_jump!r}")
+    events = []
+    for k in range(1, len(t)):
+        if fronts[k] is None or fronts[k - 1] is None:
+            break
+        if fronts[k] - fronts[k - 1] > min_jump:
+            events.append(BreakingEvent(time=float(t[k]), front_before=float(fronts[k - 1]),
+                                        front_after=float(fronts[k]), at_structure=bool(c[k - 1])))
+    return BreakingSummary(events=tuple(events))
 
 
 # ====================================================================== flexural strength

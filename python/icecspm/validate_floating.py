@@ -72,9 +72,10 @@ def _plot_deflection(case: FoundationBeam, out: Path, details: dict) -> None:
 
 def validate_icebreaking(resolution: str = "quick", out="runs/validate", nprocs: int = 1,
                          progress: TextIO | None = sys.stderr) -> list[Row]:
-    """Level ice against the 25 degree slope (paper Sec. 5.1): piece lengths against Eq. 7
-    (10%), the force period against piece length / speed (15%), forces beside Eqs. 1-2 and 6,
-    the paper's figures beside ours; PNGs of the forces, stress and integrity."""
+    """Level ice against the 25 degree slope (paper Sec. 5.1): the first crack against the
+    dynamic beam (10%), the mean breaking length over the cracks against Eq. 7 (10%), the
+    force period against breaking length / speed (15%), forces beside Eqs. 1-2 and 6, the
+    paper's figures beside ours; PNGs of the forces, stress and integrity."""
     out = Path(out) / "icebreaking"
     case = Icebreaking.for_resolution(resolution)
     res = run_case(case, out, nprocs=nprocs, progress=progress)
@@ -98,12 +99,14 @@ def sweep_case(resolution: str, thickness: float) -> Icebreaking:
 
 def validate_thickness_sweep(resolution: str = "quick", out="runs/validate", nprocs: int = 1,
                              progress: TextIO | None = sys.stderr) -> list[Row]:
-    """validation.md D: mean piece length at h = 0.25, 0.5, 1.0 m; the exponent p of the
-    least-squares fit L = c h^p against Eq. 7's 3/4 (0.75 +- 0.08)."""
+    """validation.md D: mean breaking length over the cracks of the sheet at h = 0.25, 0.5,
+    1.0 m; the exponent p of the least-squares fit L = c h^p against Eq. 7's 3/4 (0.75 +-
+    0.08); beside it, the exponents of the first crack and of the dynamic beam's first crack
+    (analytic.dynamic_breaking, the same loading)."""
     out = Path(out) / "thickness-sweep"
     details: dict = {}
     rows: list[Row] = []
-    lengths = []
+    means, firsts, dynamic = [], [], []
     for h in SWEEP_THICKNESSES:
         case = sweep_case(resolution, h)
         run_dir = out / f"h{h:g}"
@@ -111,20 +114,35 @@ def validate_thickness_sweep(resolution: str = "quick", out="runs/validate", npr
         case_rows, d = case.evaluate(run_dir)
         d["wall_seconds"] = res.wall_seconds
         details[f"h={h:g}"] = d
-        mean = d["pieces"]["mean_length"]
-        lengths.append(mean)
+        events = d["breaking"]["events"]
+        means.append(d["breaking"]["mean_length"])
+        firsts.append(events[0]["length"] if events else None)
+        dynamic.append(d["dynamic_breaking"]["length"])
         rows += [Row("thickness-sweep", f"h = {h:g} m: {r.quantity}", r.value, r.reference,
                      r.reference_source, r.tolerance, resolution, kind=r.kind)
-                 for r in case_rows if r.quantity == "mean piece length [m]"]
-    exponent = None
-    if all(v is not None and v > 0 for v in lengths):
-        exponent = float(np.polyfit(np.log(SWEEP_THICKNESSES), np.log(lengths), 1)[0])
-    details["exponent"] = exponent
-    rows.append(Row("thickness-sweep", "exponent p of L = c h^p", exponent, SWEEP_EXPONENT,
-                    "Eq. 7: L ~ (E h^3/k)^(1/4) ~ h^(3/4) (validation.md D: 0.75 +- 0.08)",
-                    SWEEP_TOLERANCE / SWEEP_EXPONENT, resolution))
+                 for r in case_rows if r.quantity in ("mean breaking length over the cracks [m]",
+                                                      "first crack: breaking length [m]")]
+    exponents = {name: _exponent(lengths) for name, lengths in
+                 (("mean", means), ("first", firsts), ("dynamic", dynamic))}
+    details["exponent"] = exponents["mean"]
+    details["exponents"] = exponents
+    rows += [Row("thickness-sweep", "exponent p of L = c h^p (mean breaking length)",
+                 exponents["mean"], SWEEP_EXPONENT, "Eq. 7: L ~ (E h^3/k)^(1/4) ~ h^(3/4) "
+                 "(validation.md D: 0.75 +- 0.08)", SWEEP_TOLERANCE / SWEEP_EXPONENT,
+                 resolution),
+             Row("thickness-sweep", "exponent p of the first crack's breaking length",
+                 exponents["first"], exponents["dynamic"], "the same fit of the dynamic "
+                 "beam's first crack (analytic.dynamic_breaking at each h)", 0.0, resolution,
+                 kind="info")]
     write_details(out, "thickness-sweep", details)
     return rows
+
+
+def _exponent(lengths) -> float | None:
+    """Least-squares p of L = c h^p over SWEEP_THICKNESSES (None if a length is missing)."""
+    if not all(v is not None and v > 0 for v in lengths):
+        return None
+    return float(np.polyfit(np.log(SWEEP_THICKNESSES), np.log(lengths), 1)[0])
 
 
 def validate_absorbing_zone(resolution: str = "quick", out="runs/validate", nprocs: int = 1,
