@@ -108,6 +108,19 @@ def test_cli_missing_toml_file(tmp_path, capsys):
     assert "case file not found" in capsys.readouterr().err
 
 
+def test_validate_levels_bad_usage(capsys, tmp_path, monkeypatch):
+    # nothing runs: --levels names no three-point-bending, or an unknown grid
+    called = []
+    monkeypatch.setitem(__import__("icecspm.validate", fromlist=["VALIDATIONS"]).VALIDATIONS,
+                        "rings", lambda **kw: called.append(kw) or [])
+    assert main(["validate", "rings", "--levels", "SPH1", "--out", str(tmp_path)]) == 2
+    assert "--levels applies to three-point-bending only" in capsys.readouterr().err
+    with pytest.raises(SystemExit) as e:
+        main(["validate", "three-point-bending", "--levels", "SPH9"])
+    assert e.value.code == 2 and "invalid choice: 'SPH9'" in capsys.readouterr().err
+    assert not called
+
+
 # ---------------------------------------------------------------- bench, report errors
 def test_bench_bad_usage_writes_nothing(capsys, tmp_path):
     # the benchmark itself (minutes of timed runs) is not run here: see tests/test_bench.py

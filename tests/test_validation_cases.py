@@ -86,15 +86,17 @@ def test_foundation_beam(plugin, tmp_path):
     # 4 particles through the thickness: the outer row sits at 3/4 of the half thickness, so the
     # onset at the atom centres (onset centre) came at 4/3 of Eq. 6's edge load (measured 1107
     # N/m against 827.5, +33.8%); the style's default onset surface checks the outer atoms at
-    # the free surface dx/2 beyond them (measured 832 N/m, +0.5%).
+    # the free surface dx/2 beyond them (measured 832 N/m, +0.5%). The dynamic variant (0.9
+    # F_v in a quarter heave period, undamped) broke at 0.382 s and 2.69 m against the dynamic
+    # beam's 0.385 s and 2.79 m (-0.7%, -3.6%).
     _check("foundation-beam", tmp_path)
 
 
 @pytest.mark.slow
 def test_icebreaking(plugin, tmp_path):
-    # Measured (2 ranks, 75 m sheet, 4.5 s): the first crack 8.75 m from the edge (the
-    # dynamic beam 8.04 m, +8.8%; Eq. 7's static 7.49 m, +16.8%, an info row), then a second
-    # crack 5.25 m further on 0.33 s later, released by the first (the slope not touching);
-    # mean 7.0 m against Eq. 7's 7.49 m (-6.6%).  The same two cracks on 1 rank and in 10 s
-    # runs; later cracks in those runs were chaotic (docs/python_workflow.md).
+    # Measured (2 ranks, 75 m sheet, 4.5 s): the sheet first cracks 8.75 m from its edge
+    # (info rows: +16.8% of Eq. 7's static 7.49 m, +8.8% of the dynamic beam's 8.04 m), then
+    # 5.25 m further on 0.33 s later, released by the first crack (the slope not touching);
+    # the mean of the two, 7.0 m, is -6.6% of Eq. 7.  The same two cracks on 1 rank and in
+    # 10 s runs, whose later cracks were chaotic (docs/python_workflow.md).
     _check("icebreaking", tmp_path, nprocs=2)

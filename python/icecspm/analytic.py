@@ -7,7 +7,8 @@ Formulas and provenance: ``shared/spec/physics.md`` §1 (kernel), §3.2-3.3 (mod
 §3.8 (time step), §9.1 (cantilever plate), §9.3 (wave speeds); ice engineering references:
 §5.1-5.2 (foundation forces, paper Eqs. 22-23), §6 (slope force split, beam on an elastic
 foundation, breaking force and length, paper Eqs. 1-7), §7 (flexural strength, paper Eq. 21),
-§8.2 (Lindqvist's level-ice resistance).
+§8.2 (Lindqvist's level-ice resistance); the dynamic first crack of a floating beam under a
+moving slope (:func:`dynamic_breaking`, a numerical solution of the same beam with inertia).
 
 Units are SI throughout; 2D quantities are per metre width (b = 1 m).
 """
@@ -60,6 +61,7 @@ __all__ = [
     "level_ice_breaking",
     "DynamicBreaking",
     "dynamic_breaking",
+    "dynamic_breaking_under_force",
     "flexural_strength",
     "flexural_failure_load",
     "ice_draft",
@@ -402,10 +404,10 @@ def level_ice_breaking(E: float, nu: float, h: float, rho_w: float, sigma_f: flo
 
 @dataclass(frozen=True)
 class DynamicBreaking:
-    """First crack of a floating beam whose edge is pushed down by a moving slope, from the
-    beam equation with the ice's inertia (:func:`dynamic_breaking`): the time after first
-    contact, the crack's distance from the edge, the vertical edge force then and the edge
-    deflection; ``quasi_static`` is the static limit x* = pi/(4 lambda) of Eq. 7."""
+    """First crack of a floating beam loaded at its edge, from the beam equation with the
+    ice's inertia (:func:`dynamic_breaking`, :func:`dynamic_breaking_under_force`): the
+    time, the crack's distance from the edge, the vertical edge force then and the edge
+    deflection (down); ``quasi_static`` is the static limit x* = pi/(4 lambda) of Eq. 7."""
 
     time: float
     length: float
@@ -414,37 +416,11 @@ class DynamicBreaking:
     quasi_static: float
 
 
-def dynamic_breaking(EI: float, k: float, mass_per_length: float, sigma_f: float, h: float,
-                     speed: float, slope_angle_deg: float, ramp_time: float = 0.0,
-                     b: float = 1.0, spacing: float | None = None,
-                     beam_length: float | None = None, dt: float | None = None,
-                     t_max: float | None = None) -> DynamicBreaking:
-    """Where a floating sheet first cracks when a slope moving at ``speed`` pushes its edge
-    down, with the inertia that Eq. 7's static x* = pi/(4 lambda) leaves out.
-
-    Model (Euler-Bernoulli beam on a Winkler foundation, per width b): m w_tt + EI w_xxxx +
-    k w = 0 on 0 <= x <= beam_length, clamped far end (default 40 x*: the crack moved by
-    -2% at 10 x* and by less than 1e-9 from 40 to 160 x*; the beam's short waves are fast).  The edge follows the slope face: w(0, t) =
-    -tan(a) s(t) and M(0, t) = 0, with the slope's travel s(t) = speed t^2 / (2 ramp_time)
-    during the ramp from rest, then speed (t - ramp_time / 2).  The sheet cracks where the
-    hogging moment first reaches sigma_f b h^2 / 6 (top fibre at sigma_f).  Central
-    differences on ``spacing`` (default x*/100), Newmark average-acceleration steps (no
-    numerical damping; default dt = 0.05 / omega, omega the beam's angular frequency at
-    wavenumber 2 pi / x*); the crossing time and the crack position are interpolated between
-    steps and nodes.
-
-    The edge is displacement-driven: an edge that crushes instead of following the face
-    loads the sheet more slowly (closer to the static limit).  Slow slopes give Eq. 7's x*
-    and Eq. 6's force (tests/test_analytic_ice.py).  Table 1 (25 degrees, 0.25 s ramp): 15.01
-    / 14.99 / 15.02 m at 0.1 / 0.3 / 1 m/s, 16.09 m at 3 m/s against the static 14.99 m
-    (+7.3%: the sheet's inertia spreads the bending further from the edge).
-    """
-    _positive(EI=EI, k=k, mass_per_length=mass_per_length, sigma_f=sigma_f, h=h,
-              speed=speed, b=b)
-    if not 0.0 < slope_angle_deg < 90.0:
-        raise IcecspmError(f"slope_angle_deg must be in (0, 90), got {slope_angle_deg!r}")
-    if not (math.isfinite(ramp_time) and ramp_time >= 0.0):
-        raise IcecspmError(f"ramp_time must be a finite number >= 0, got {ramp_time!r}")
+def _beam_grid(EI: float, k: float, mass_per_length: float, spacing, beam_length, dt):
+    """Node spacing (default x*/100), node count (default beam 40 x*: the crack moved by -2%
+    at 10 x* and by less than 1e-9 from 40 to 160 x* under a 3 m/s slope; the beam's short
+    waves are fast) and step (default 0.05 / omega, omega the beam's angular frequency at
+    wavenumber 2 pi / x*) of the dynamic beam models."""
     x_static = breaking_length(EI, k)
     d = x_static / 100.0 if spacing is None else spacing
     length = 40.0 * x_static if beam_length is None else beam_length
@@ -455,12 +431,114 @@ def dynamic_breaking(EI: float, k: float, mass_per_length: float, sigma_f: float
     kappa = 2.0 * math.pi / x_static
     step = 0.05 / math.sqrt((EI * kappa**4 + k) / mass_per_length) if dt is None else dt
     _positive(dt=step)
+    return x_static, d, n, step
+
+
+def _beam_first_crack(EI: float, k: float, mass_per_length: float, m_lim: float, d: float,
+                      n: int, step: float, t_end: float, edge_motion=None, edge_force=None
+                      ) -> tuple[float, float, float, float]:
+    """Euler-Bernoulli beam on a Winkler foundation with inertia, m w_tt + EI w_xxxx + k w
+    = 0 on nodes x_i = i d, i = 0..n, clamped at x_n (ghost w_{n+1} = w_{n-1}), M(0) = 0
+    (ghost w_-1 = 2 w_0 - w_1), and at the edge either the displacement ``edge_motion(t)``
+    (w up) or the downward force ``edge_force(t)`` (then also V(0) = F: the node-0 row is
+    the half cell, which keeps the matrix symmetric).  Newmark average acceleration (beta =
+    1/4, gamma = 1/2: no numerical damping), the matrix factored once.  Stops when the
+    hogging moment first reaches m_lim: (time, crack x, edge force, edge deflection down),
+    the time interpolated between steps and x at the vertex of the parabola through the
+    three nodes around the largest moment."""
+    c = EI / d**4
+    a0 = 4.0 / (step * step)
+    inertia = a0 * mass_per_length
+    first = 1 if edge_motion is not None else 0          # node 0 prescribed or unknown
+    bands = np.zeros((3, n - first))                    # upper banded form, row 2 diagonal
+    bands[2] = 6.0 * c + k + inertia
+    bands[2, -1] = 7.0 * c + k + inertia
+    bands[1, 1:] = -4.0 * c
+    bands[0, 2:] = c
+    if first:
+        bands[2, 0] = 5.0 * c + k + inertia
+    else:
+        bands[2, 0] = c + 0.5 * (k + inertia)
+        bands[2, 1] = 5.0 * c + k + inertia
+        bands[1, 1] = -2.0 * c
+    factor = cholesky_banded(bands)
+    weights = np.full(n + 1, d)
+    weights[0] = weights[-1] = 0.5 * d
+    w, vel, acc = np.zeros(n + 1), np.zeros(n + 1), np.zeros(n + 1)
+    t, prev_excess = 0.0, -m_lim
+    while t < t_end:
+        t_new = t + step
+        w_pred = w + step * vel + 0.25 * step * step * acc
+        v_pred = vel + 0.5 * step * acc
+        w_new = np.zeros(n + 1)
+        if first:
+            w_edge = edge_motion(t_new)
+            rhs = inertia * w_pred[1:n]
+            rhs[0] += 2.0 * c * w_edge
+            rhs[1] -= c * w_edge
+            w_new[0] = w_edge
+            w_new[1:n] = cho_solve_banded((factor, False), rhs)
+        else:
+            rhs = inertia * w_pred[:n]
+            rhs[0] = 0.5 * rhs[0] - edge_force(t_new) / d
+            w_new[:n] = cho_solve_banded((factor, False), rhs)
+        acc_new = a0 * (w_new - w_pred)
+        if first:
+            acc_new[0] = (edge_motion(t_new + step) - 2.0 * w_new[0]
+                          + edge_motion(t_new - step)) / step**2
+        moment = EI * (w_new[:-2] - 2.0 * w_new[1:-1] + w_new[2:]) / d**2   # nodes 1..n-1
+        j = int(np.argmin(moment))
+        excess = -moment[j] - m_lim
+        if excess >= 0.0:
+            frac = -prev_excess / (excess - prev_excess) if excess > prev_excess else 1.0
+            x_crack = (j + 1) * d
+            if 0 < j < len(moment) - 1:
+                m_l, m_c, m_r = moment[j - 1], moment[j], moment[j + 1]
+                if m_l - 2.0 * m_c + m_r != 0.0:
+                    x_crack += 0.5 * d * (m_l - m_r) / (m_l - 2.0 * m_c + m_r)
+            force = (-float(np.sum(weights * (k * w_new + mass_per_length * acc_new))) if first
+                     else float(edge_force(t_new)))
+            return t + frac * step, float(x_crack), force, float(-w_new[0])
+        prev_excess = excess
+        w, vel, acc, t = w_new, v_pred + 0.5 * step * acc_new, acc_new, t_new
+    raise IcecspmError(f"dynamic breaking: no crack within t_max = {t_end:.4g} s (the hogging "
+                       f"moment stays below sigma_f b h^2 / 6 = {m_lim:.4g} N m)")
+
+
+def dynamic_breaking(EI: float, k: float, mass_per_length: float, sigma_f: float, h: float,
+                     speed: float, slope_angle_deg: float, ramp_time: float = 0.0,
+                     b: float = 1.0, spacing: float | None = None,
+                     beam_length: float | None = None, dt: float | None = None,
+                     t_max: float | None = None) -> DynamicBreaking:
+    """Where a floating sheet first cracks when a slope moving at ``speed`` pushes its edge
+    down, with the inertia that Eq. 7's static x* = pi/(4 lambda) leaves out.
+
+    The beam of :func:`_beam_first_crack` (Euler-Bernoulli on a Winkler foundation, per
+    width b, with inertia) with its edge following the slope face: w(0, t) = -tan(a) s(t),
+    M(0, t) = 0, the slope's travel s(t) = speed t^2 / (2 ramp_time) during the ramp from
+    rest, then speed (t - ramp_time / 2); t from the first contact.  The sheet cracks where
+    the hogging moment first reaches sigma_f b h^2 / 6 (top fibre at sigma_f).
+
+    The edge is displacement-driven: an edge that crushes instead of following the face
+    loads the sheet more slowly (:func:`dynamic_breaking_under_force` takes the force a run
+    measured instead).  Slow slopes give Eq. 7's x* and Eq. 6's force
+    (tests/test_analytic_ice.py).  Table 1 (25 degrees, 0.25 s ramp, sigma_f = 2.4 MPa):
+    15.01 / 14.99 / 15.02 m at 0.1 / 0.3 / 1 m/s, 16.09 m at 3 m/s (+7.3%); at sigma_f = 1
+    MPa the crack comes 4x sooner and 3 m/s gives 9.28 m (0.62 x Eq. 7): inertia first
+    spreads the bending, then, for faster loading, keeps it near the edge.
+    """
+    _positive(EI=EI, k=k, mass_per_length=mass_per_length, sigma_f=sigma_f, h=h,
+              speed=speed, b=b)
+    if not 0.0 < slope_angle_deg < 90.0:
+        raise IcecspmError(f"slope_angle_deg must be in (0, 90), got {slope_angle_deg!r}")
+    if not (math.isfinite(ramp_time) and ramp_time >= 0.0):
+        raise IcecspmError(f"ramp_time must be a finite number >= 0, got {ramp_time!r}")
+    x_static, d, n, step = _beam_grid(EI, k, mass_per_length, spacing, beam_length, dt)
     tan_a = math.tan(math.radians(slope_angle_deg))
-    m_lim = sigma_f * b * h * h / 6.0
     # default horizon: until the edge is 5x deeper than the static breaking deflection
     # 2 F lambda / k (Hetenyi's w(0) at Eq. 6's force); the crack comes long before
-    lam = hetenyi_lambda(EI, k)
-    w_break = 2.0 * breaking_force(sigma_f, h, characteristic_length(EI, k), b) * lam / k
+    w_break = (2.0 * breaking_force(sigma_f, h, characteristic_length(EI, k), b)
+               * hetenyi_lambda(EI, k) / k)
     t_end = ramp_time + 5.0 * w_break / (speed * tan_a) if t_max is None else t_max
 
     def edge(t: float) -> float:
@@ -469,56 +547,45 @@ def dynamic_breaking(EI: float, k: float, mass_per_length: float, sigma_f: float
                   else speed * (t - 0.5 * ramp_time))
         return -tan_a * travel
 
-    # unknowns w_1 .. w_{n-1}; ghosts w_-1 = 2 w_0 - w_1 (M(0) = 0) and w_{n+1} = w_{n-1}
-    # (clamped, w_n = 0).  Newmark beta = 1/4, gamma = 1/2: (a0 m + K) w_new = a0 m w_pred
-    # + the edge terms; the matrix is symmetric positive definite, factored once.
-    c = EI / d**4
-    a0 = 4.0 / (step * step)
-    inertia = a0 * mass_per_length
-    bands = np.zeros((3, n - 1))      # upper banded form: row 2 the diagonal
-    bands[2] = 6.0 * c + k + inertia
-    bands[2, 0] = 5.0 * c + k + inertia
-    bands[2, -1] = 7.0 * c + k + inertia
-    bands[1, 1:] = -4.0 * c
-    bands[0, 2:] = c
-    factor = cholesky_banded(bands)
-    weights = np.full(n + 1, d)
-    weights[0] = weights[-1] = 0.5 * d
-    w = np.zeros(n + 1)
-    vel = np.zeros(n + 1)
-    acc = np.zeros(n + 1)
-    t, prev_excess = 0.0, -m_lim
-    while t < t_end:
-        t_new = t + step
-        w_pred = w + step * vel + 0.25 * step * step * acc
-        v_pred = vel + 0.5 * step * acc
-        w_edge = edge(t_new)
-        rhs = inertia * w_pred[1:n]
-        rhs[0] += 2.0 * c * w_edge
-        rhs[1] -= c * w_edge
-        w_new = np.empty(n + 1)
-        w_new[0], w_new[n] = w_edge, 0.0
-        w_new[1:n] = cho_solve_banded((factor, False), rhs)
-        acc_new = a0 * (w_new - w_pred)
-        acc_new[0] = (edge(t_new + step) - 2.0 * w_edge + edge(t_new - step)) / step**2
-        moment = EI * (w_new[:-2] - 2.0 * w_new[1:-1] + w_new[2:]) / d**2   # nodes 1..n-1
-        j = int(np.argmin(moment))
-        excess = -moment[j] - m_lim
-        if excess >= 0.0:
-            frac = -prev_excess / (excess - prev_excess) if excess > prev_excess else 1.0
-            x_crack = (j + 1) * d
-            if 0 < j < len(moment) - 1:     # vertex of the parabola through 3 nodes
-                m_l, m_c, m_r = moment[j - 1], moment[j], moment[j + 1]
-                if m_l - 2.0 * m_c + m_r != 0.0:
-                    x_crack += 0.5 * d * (m_l - m_r) / (m_l - 2.0 * m_c + m_r)
-            force = -float(np.sum(weights * (k * w_new + mass_per_length * acc_new)))
-            return DynamicBreaking(time=t + frac * step, length=float(x_crack),
-                                   edge_force=force, edge_deflection=-w_edge,
-                                   quasi_static=x_static)
-        prev_excess = excess
-        w, vel, acc, t = w_new, v_pred + 0.5 * step * acc_new, acc_new, t_new
-    raise IcecspmError(f"dynamic_breaking: no crack within t_max = {t_end:.4g} s (the hogging "
-                       f"moment stays below sigma_f b h^2 / 6 = {m_lim:.4g} N m)")
+    t_c, x_c, force, deflection = _beam_first_crack(
+        EI, k, mass_per_length, sigma_f * b * h * h / 6.0, d, n, step, t_end, edge_motion=edge)
+    return DynamicBreaking(time=t_c, length=x_c, edge_force=force, edge_deflection=deflection,
+                           quasi_static=x_static)
+
+
+def dynamic_breaking_under_force(EI: float, k: float, mass_per_length: float, sigma_f: float,
+                                 h: float, times, forces, b: float = 1.0,
+                                 spacing: float | None = None,
+                                 beam_length: float | None = None,
+                                 dt: float | None = None) -> DynamicBreaking:
+    """Where a floating sheet first cracks under a given history of its edge force: the
+    beam of :func:`_beam_first_crack` with M(0) = 0 and the downward edge force F(t)
+    linearly interpolated in (``times``, ``forces``) (0 before the first time), until the
+    last time.  A run's own vertical force on the structure gives the crack that beam theory
+    with inertia predicts for the load the sheet actually received (the contact, crushing
+    and rubble are then in the load, not in the model).  A slowly ramped force cracks the
+    sheet at Eq. 7's x* when it reaches Eq. 6's force (tests/test_analytic_ice.py)."""
+    _positive(EI=EI, k=k, mass_per_length=mass_per_length, sigma_f=sigma_f, h=h, b=b)
+    t_in = np.asarray(times, dtype=float)
+    f_in = np.asarray(forces, dtype=float)
+    if t_in.ndim != 1 or t_in.shape != f_in.shape or len(t_in) < 2:
+        raise IcecspmError(f"times and forces must be 1D arrays of the same length >= 2, got "
+                           f"shapes {t_in.shape} and {f_in.shape}")
+    if not (np.all(np.isfinite(t_in)) and np.all(np.isfinite(f_in))):
+        raise IcecspmError("times and forces must be finite")
+    if np.any(np.diff(t_in) <= 0.0):
+        raise IcecspmError("times must increase strictly")
+    x_static, d, n, step = _beam_grid(EI, k, mass_per_length, spacing, beam_length, dt)
+
+    def edge_force(t: float) -> float:
+        return float(np.interp(t, t_in, f_in, left=0.0))
+
+    t_c, x_c, force, deflection = _beam_first_crack(
+        EI, k, mass_per_length, sigma_f * b * h * h / 6.0, d, n, step, float(t_in[-1]),
+        edge_force=edge_force)
+    return DynamicBreaking(time=t_c, length=x_c, edge_force=force, edge_deflection=deflection,
+                           quasi_static=x_static)
+
 
 # --------------------------------------------------------------------------- 3PB (§7.3)
 def flexural_strength(P: float, L0: float, b: float, h: float) -> float:

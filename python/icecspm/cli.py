@@ -58,7 +58,7 @@ def _window(text: str):
 
 
 def build_parser() -> argparse.ArgumentParser:
-    from .cases import CASES, RESOLUTIONS
+    from .cases import CASES, RESOLUTIONS, TPB_LEVELS
 
     p = argparse.ArgumentParser(
         prog="icecspm",
@@ -86,6 +86,11 @@ def build_parser() -> argparse.ArgumentParser:
     v.add_argument("--np", type=_np, default=1, metavar="N",
                    help="MPI ranks per LAMMPS run (default 1; parallel-restart always uses "
                    "1, 2 and 4)")
+    v.add_argument("--levels", nargs="+", choices=tuple(TPB_LEVELS), default=None,
+                   metavar="LEVEL",
+                   help="three-point-bending only: the grids to run, of "
+                   + ", ".join(TPB_LEVELS) + " (default: coarse at quick, SPH1 SPH2 SPH3 at "
+                   "paper; SPH3 takes about 12 hours on 2 cores here)")
     v.add_argument("--quiet", action="store_true", help="no progress lines on stderr")
 
     r = sub.add_parser(
@@ -192,10 +197,14 @@ def _cmd_validate(args) -> int:
                            + ", ".join(VALIDATION_NAMES))
     progress = None if args.quiet else sys.stderr
     rows: list[report.Row] = []
+    if args.levels and "three-point-bending" not in names:
+        raise IcecspmError("--levels applies to three-point-bending only; name that case")
     for name in names:
+        extra = {"levels": tuple(args.levels)} if (args.levels and
+                                                    name == "three-point-bending") else {}
         try:
             rows += VALIDATIONS[name](resolution=args.resolution, out=args.out, nprocs=args.np,
-                                      progress=progress)
+                                      progress=progress, **extra)
         except IcecspmError as exc:
             print(f"icecspm: {name}: {exc}", file=sys.stderr)
             rows.append(report.Row(name, "case completed", None, None, str(exc), 0.0,

@@ -30,7 +30,8 @@ from .dumps import read_frames
 from .errors import IcecspmError
 from .report import Row, new_figure, save_figure
 
-__all__ = ["FloatingSheet", "FoundationBeam", "Icebreaking", "FlexuralPulse"]
+__all__ = ["FloatingSheet", "FoundationBeam", "DynamicFoundationBeam", "Icebreaking",
+           "FlexuralPulse"]
 
 SRC_PHYS5 = "physics.md §5.1-5.3 (paper Eqs. 22-23)"
 
@@ -212,6 +213,14 @@ class FoundationBeam(FloatingSheet):
     def total_steps(self) -> int:
         return sum(self.phase_steps)
 
+    @property
+    def load_points(self) -> tuple[np.ndarray, np.ndarray]:
+        """The edge load P(t) of the deck as (times, loads), linear in between: 0 -> the
+        hold load at the end of the ramp, held, then on to the final load."""
+        n1, n2, n3 = self.phase_steps
+        times = np.array([0.0, n1, n1 + n2, n1 + n2 + n3]) * self.dt
+        return times, np.array([0.0, self.hold_load, self.hold_load, self.final_load])
+
     def vmax_estimate(self):
         return 0.0, 0.0
 
@@ -243,9 +252,7 @@ class FoundationBeam(FloatingSheet):
         edge = ps.info["edge"]
         per_atom = 1.0 / len(edge)
         gamma = self.damping * self.heave_omega * self.mass
-        t1, t2 = n1 * self.dt, (n1 + n2) * self.dt
-        P1, P2 = self.hold_load, self.final_load
-        t3 = (n1 + n2 + n3) * self.dt
+        (_, t1, t2, t3), (_, P1, _, P2) = self.load_points
         e = self.out_every
         return (
             self.header("floating beam under an end load")
@@ -259,9 +266,10 @@ class FoundationBeam(FloatingSheet):
                "group starmid intersect star mid"]
             + self.styles("all")
             + self.foundation_lines()
-            + ["# quasi-static loading: viscous damping at the heave frequency",
-               f"fix calm ice viscous {fmt(gamma)}",
-               "# edge load P(t) [N per metre of width], downward, spread over the edge column",
+            + (["# quasi-static loading: viscous damping at the heave frequency",
+                f"fix calm ice viscous {fmt(gamma)}"] if gamma > 0.0 else
+               ["# undamped: the load's dynamics are the test"])
+            + ["# edge load P(t) [N per metre of width], downward, spread over the edge column",
                f"variable P equal \"(time<{fmt(t1)})*{fmt(P1)}*time/{fmt(t1)}"
                f" + (time>={fmt(t1)})*(time<{fmt(t2)})*{fmt(P1)}"
                f" + (time>={fmt(t2)})*({fmt(P1)}+({fmt(P2 - P1)})*(time-{fmt(t2)})"
@@ -352,6 +360,66 @@ class FoundationBeam(FloatingSheet):
                         kind="info"))
         return rows, details
 
+
+
+@dataclass(frozen=True)
+class DynamicFoundationBeam(FoundationBeam):
+    """The floating beam under a fast, undamped edge load (validation.md B and C, dynamic).
+
+    P rises to 0.9 x F_v (Eq. 6) in a quarter of a heave period and is held, with no
+    damping: the dynamic overshoot of the bending moment breaks the sheet during the hold.
+    The time of the first broken bond and the crack position are compared with the beam on
+    the same foundation with the ice's inertia under the same P(t)
+    (:func:`analytic.dynamic_breaking_under_force`).  This checks the sheet's dynamic
+    bending and fracture, which the icebreaking case relies on, without a slope's contact.
+    """
+
+    NAME: ClassVar[str] = "foundation-beam-dynamic"
+    load_fraction: float = param(0.9, "numerical choice: 0.9 F_v; the dynamic beam breaks from "
+                                 "0.8 F_v on with this ramp (0.75 holds), so the crack does "
+                                 "not hang on a threshold", lo=0.0, hi=0.9, lo_open=True)
+    ramp_periods: float = param(0.25, "numerical choice: a quarter heave period (fast: the "
+                                "overshoot breaks the sheet)", lo=0.05)
+    hold_periods: float = param(2.0, "numerical choice: hold 2 heave periods (the dynamic "
+                                "beam breaks 0.04 heave periods after the ramp)", lo=0.5)
+    final_fraction: float = param(1.0, "numerical choice: after the hold P ramps to F_v "
+                                  "(the sheet has broken by then)", lo=1.0, hi=3.0)
+    damping: float = param(0.0, "numerical choice: undamped (the dynamics are the test)",
+                           lo=0.0)
+
+    def evaluate(self, run_dir) -> tuple[list[Row], dict]:
+        """The first broken bond's time and the crack position against the dynamic beam under
+        this deck's P(t)."""
+        run_dir = Path(run_dir)
+        h = analysis.read_history_columns(run_dir / "history.dat")
+        beam = self.breaking_reference()
+        times, loads = self.load_points
+        ref = analytic.dynamic_breaking_under_force(beam.EI, beam.k,
+                                                    self.rho0 * self.thickness,
+                                                    self.sigma_t, self.thickness, times, loads)
+        src = (f"beam on the foundation with the ice's inertia under this P(t) "
+               f"(analytic.dynamic_breaking_under_force; P to {self.load_fraction:g} F_v in "
+               f"{self.ramp_periods:g} heave periods, held); tolerance as Eqs. 6-7's "
+               f"(validation.md C, B)")
+        details = {"reference_time": ref.time, "reference_length": ref.length,
+                   "ramp_end": float(times[1])}
+        broken = np.flatnonzero(h["c_bonds"] < h["c_bonds"][0])
+        if not broken.size:
+            return [Row(self.NAME, "time of the first broken bond [s]", None, ref.time,
+                        src + "; no bond broke in the run", 0.10, self.resolution)], details
+        t_break = float(h["v_t"][int(broken[0])])
+        final = read_frames(run_dir / "dump.final")[-1]
+        damaged = final["c_s[1]"] >= 0.999
+        x0 = self.particles().x[final["id"].astype(int) - 1, 0]
+        x_crack = float(np.median(x0[damaged])) if np.any(damaged) else None
+        details.update({"break_time": t_break, "crack_x": x_crack})
+        return [Row(self.NAME, "time of the first broken bond [s]", t_break, ref.time, src,
+                    0.10, self.resolution),
+                Row(self.NAME, "crack position from the loaded edge [m]", x_crack, ref.length,
+                    src, 0.10, self.resolution),
+                Row(self.NAME, "crack position vs the static x* of Eq. 7 [m]", x_crack,
+                    beam.breaking_length, "Eq. 7 (shown beside the dynamic beam)", 0.0,
+                    self.resolution, kind="info")], details
 
 SRC_QUICK_ICE = ("numerical choice for the quick run (a few minutes on 2 cores): Table 1's E "
                  "/ 16 and the paper's sigma_t, sigma_c / 4 (sigma ~ sqrt(E)), which keeps "
@@ -724,20 +792,24 @@ class Icebreaking(FloatingSheet):
         frames_src = f"front of the intact sheet in {len(frames)} dump frames"
         first, mean = cracks.first, cracks.mean_length
         first_length = first.length if first is not None else None
-        dyn_src = (f"beam on the foundation with the ice's inertia, its edge pushed down by "
-                   f"the slope at {self.speed:g} m/s after a {self.ramp_time:g} s ramp "
-                   f"(analytic.dynamic_breaking; its static limit is Eq. 7); tolerance as "
-                   f"Eq. 7's (validation.md D)")
+        dyn_src = (f"beam on the foundation with the ice's inertia, its edge following the "
+                   f"slope face at {self.speed:g} m/s after a {self.ramp_time:g} s ramp "
+                   f"(analytic.dynamic_breaking; its static limit is Eq. 7); a prediction "
+                   f"from the parameters: the run's edge crushes instead of following the "
+                   f"face")
         rows = [Row(self.NAME, "cracks of the sheet", len(cracks.events), None,
                     f"{frames_src}: {len(cracks.at_structure)} with the slope touching it, "
                     f"{len(cracks.ahead)} ahead of it", 0.0, res, kind="info"),
-                Row(self.NAME, "first crack: breaking length [m]", first_length,
-                    dynamic.length, dyn_src, 0.10, res),
-                Row(self.NAME, "first crack: breaking length vs Eq. 7 [m]", first_length,
-                    beam.breaking_length, eq7 + "; static (shown beside the dynamic beam)",
-                    0.0, res, kind="info"),
                 Row(self.NAME, "mean breaking length over the cracks [m]", mean,
                     beam.breaking_length, eq7, 0.10, res),
+                Row(self.NAME, "first crack: breaking length vs Eq. 7 [m]", first_length,
+                    beam.breaking_length, eq7, 0.0, res, kind="info"),
+                Row(self.NAME, "first crack: breaking length vs the dynamic beam [m]",
+                    first_length, dynamic.length, dyn_src, 0.0, res, kind="info"),
+                Row(self.NAME, "first crack: time after first contact vs the dynamic beam [s]",
+                    first.time - self.approach_time if first is not None else None,
+                    dynamic.time, dyn_src + " (first frame showing the crack)", 0.0, res,
+                    kind="info"),
                 Row(self.NAME, "mean breaking length vs Eq. 7 with E/(1-nu^2) [m]", mean,
                     plate.breaking_length, "physics.md §6.2 plate modulus (shown beside the "
                     "beam value)", 0.0, res, kind="info"),
@@ -924,4 +996,5 @@ class FlexuralPulse(FloatingSheet):
         return [row], details
 
 
-CASES.update({c.NAME: c for c in (FoundationBeam, Icebreaking, FlexuralPulse)})
+CASES.update({c.NAME: c for c in (FoundationBeam, DynamicFoundationBeam, Icebreaking,
+                                  FlexuralPulse)})

@@ -17,7 +17,7 @@ import numpy as np
 
 from . import analytic
 from .dumps import read_frames
-from .floating import FlexuralPulse, FoundationBeam, Icebreaking
+from .floating import DynamicFoundationBeam, FlexuralPulse, FoundationBeam, Icebreaking
 from .report import Row, new_figure, save_figure, write_details
 from .run import run_case
 
@@ -34,7 +34,9 @@ SWEEP_EXPONENT, SWEEP_TOLERANCE = 0.75, 0.08
 def validate_foundation_beam(resolution: str = "quick", out="runs/validate", nprocs: int = 1,
                              progress: TextIO | None = sys.stderr) -> list[Row]:
     """Floating beam under an end load: Hetenyi's w(x) at the edge and at lambda x = pi/4
-    (3%), the breaking load (Eq. 6, 10%) and the crack position (Eq. 7, 10%)."""
+    (3%), the breaking load (Eq. 6, 10%) and the crack position (Eq. 7, 10%); then the same
+    beam under a fast undamped load (:class:`DynamicFoundationBeam`): the break time and
+    crack position against the dynamic beam under the same load (10%)."""
     out = Path(out) / "foundation-beam"
     case = FoundationBeam.for_resolution(resolution)
     res = run_case(case, out, nprocs=nprocs, progress=progress)
@@ -42,7 +44,12 @@ def validate_foundation_beam(resolution: str = "quick", out="runs/validate", npr
     details["wall_seconds"] = res.wall_seconds
     _plot_deflection(case, out, details)
     write_details(out, "foundation-beam", details)
-    return rows
+    dynamic = DynamicFoundationBeam.for_resolution(resolution)
+    res = run_case(dynamic, out / "dynamic", nprocs=nprocs, progress=progress)
+    dyn_rows, dyn_details = dynamic.evaluate(out / "dynamic")
+    dyn_details["wall_seconds"] = res.wall_seconds
+    write_details(out / "dynamic", dynamic.NAME, dyn_details)
+    return rows + dyn_rows
 
 
 def _plot_deflection(case: FoundationBeam, out: Path, details: dict) -> None:
