@@ -272,16 +272,19 @@ def test_intact_front_and_breaking_events():
     crushed_edge[0] = 0                          # the edge atom crushed: front moves by 1
     cracked = crushed_edge.copy()
     cracked[1:4] = 2                             # a piece cut off at x = 4
-    assert reduce.intact_front(intact, x0, anchored, sheet) == 0.0
-    assert reduce.intact_front(crushed_edge, x0, anchored, sheet) == 1.0
-    assert reduce.intact_front(cracked, x0, anchored, sheet) == 4.0
-    assert reduce.intact_front(np.r_[np.ones(9, int), 3], x0, anchored, sheet) is None
+    def front(labels):
+        return reduce.intact_front(reduce.intact_sheet(labels, anchored, sheet), x0)
+
+    assert front(intact) == 0.0 and front(crushed_edge) == 1.0 and front(cracked) == 4.0
+    assert front(np.r_[np.ones(9, int), 3]) is None
+    assert reduce.intact_sheet(np.r_[np.ones(9, int), 0], anchored, sheet).sum() == 0
     with pytest.raises(IcecspmError, match="one entry per atom"):
-        reduce.intact_front(intact[:5], x0, anchored, sheet)
+        reduce.intact_sheet(intact[:5], anchored, sheet)
+    with pytest.raises(IcecspmError, match="one entry per atom"):
+        reduce.intact_front(sheet[:5], x0)
     ahead = cracked.copy()
     ahead[4:7] = 3                               # a second crack at x = 7, away from contact
-    fronts = [reduce.intact_front(f, x0, anchored, sheet)
-              for f in (intact, crushed_edge, cracked, ahead)]
+    fronts = [front(f) for f in (intact, crushed_edge, cracked, ahead)]
     summary = reduce.breaking_events([0.0, 1.0, 2.0, 3.0], fronts,
                                      [True, True, False, False], min_jump=1.5)
     assert [(e.time, e.length, e.at_structure) for e in summary.events] == [

@@ -298,6 +298,22 @@ class FoundationBeam(FloatingSheet):
         )
 
     # ---- evaluation (icecspm validate foundation-beam, icecspm report)
+    @staticmethod
+    def first_break(history: dict) -> int | None:
+        """Index of the first history sample with a broken bond (None: none broke)."""
+        broken = np.flatnonzero(history["c_bonds"] < history["c_bonds"][0])
+        return int(broken[0]) if broken.size else None
+
+    def crack_position(self, run_dir) -> tuple[float | None, int]:
+        """Initial x of the crack (median of the fully damaged atoms of the final dump) and
+        their number."""
+        final = read_frames(Path(run_dir) / "dump.final")[-1]
+        damaged = final["c_s[1]"] >= 0.999
+        if not np.any(damaged):
+            return None, 0
+        x0 = self.particles().x[final["id"].astype(int) - 1, 0]
+        return float(np.median(x0[damaged])), int(damaged.sum())
+
     def evaluate(self, run_dir) -> tuple[list[Row], dict]:
         """Rows and details of a finished run in ``run_dir``: the held deflection at the edge
         and at lambda x = pi/4 against Hetenyi, the load at the first broken bond against
@@ -331,22 +347,17 @@ class FoundationBeam(FloatingSheet):
         details = {"hold_load": load, "w_edge": w_edge, "w_edge_ref": ref_edge,
                    "w_star": w_star, "w_star_ref": ref_star, "x_edge": x_edge,
                    "x_star_column": x_star}
-        intact = h["c_bonds"]
-        broken = np.flatnonzero(intact < intact[0])
+        k = self.first_break(h)
         eq6 = (f"Eq. 6 F_v = sigma_t b h^2 e^(pi/4)/(6 l), l = (EI/k)^(1/4) = {beam.l:.4g} m, "
                f"sigma_t = {self.sigma_t:.4g} Pa (physics.md §6.1)")
-        if broken.size:
-            k = int(broken[0])
+        if k is not None:
             p_break = float(h["v_P"][k])
             details.update({"break_time": float(t[k]), "break_load": p_break})
             rows.append(Row(self.NAME, "edge load at the first broken bond [N/m]", p_break,
                             beam.breaking_force, eq6, 0.10, self.resolution))
-            final = read_frames(run_dir / "dump.final")[-1]
-            damaged = final["c_s[1]"] >= 0.999
-            if np.any(damaged):
-                x0 = ps.x[final["id"].astype(int) - 1, 0]
-                x_crack = float(np.median(x0[damaged]))
-                details.update({"crack_x": x_crack, "damaged_atoms": int(damaged.sum())})
+            x_crack, n_damaged = self.crack_position(run_dir)
+            if x_crack is not None:
+                details.update({"crack_x": x_crack, "damaged_atoms": n_damaged})
                 rows.append(Row(self.NAME, "crack position from the loaded edge [m]", x_crack,
                                 beam.breaking_length, "Eq. 7 x* = pi/(4 lambda) with this "
                                 "case's E I and k (physics.md §6.1)", 0.10, self.resolution))
@@ -403,15 +414,12 @@ class DynamicFoundationBeam(FoundationBeam):
                f"(validation.md C, B)")
         details = {"reference_time": ref.time, "reference_length": ref.length,
                    "ramp_end": float(times[1])}
-        broken = np.flatnonzero(h["c_bonds"] < h["c_bonds"][0])
-        if not broken.size:
+        k = self.first_break(h)
+        if k is None:
             return [Row(self.NAME, "time of the first broken bond [s]", None, ref.time,
                         src + "; no bond broke in the run", 0.10, self.resolution)], details
-        t_break = float(h["v_t"][int(broken[0])])
-        final = read_frames(run_dir / "dump.final")[-1]
-        damaged = final["c_s[1]"] >= 0.999
-        x0 = self.particles().x[final["id"].astype(int) - 1, 0]
-        x_crack = float(np.median(x0[damaged])) if np.any(damaged) else None
+        t_break = float(h["v_t"][k])
+        x_crack, _ = self.crack_position(run_dir)
         details.update({"break_time": t_break, "crack_x": x_crack})
         return [Row(self.NAME, "time of the first broken bond [s]", t_break, ref.time, src,
                     0.10, self.resolution),
@@ -738,12 +746,10 @@ class Icebreaking(FloatingSheet):
             ids = fr["id"].astype(int)
             types = fr["type"].astype(int)
             labels = fr["c_frag"].astype(int)
-            sheet = np.isin(types, (1, 4))
-            front = reduce.intact_front(labels, x0[ids - 1], types == 3, sheet)
+            intact = reduce.intact_sheet(labels, types == 3, np.isin(types, (1, 4)))
+            front = reduce.intact_front(intact, x0[ids - 1])
             touching = False
             if front is not None:
-                held = np.setdiff1d(np.unique(labels[types == 3]), [0])
-                intact = sheet & np.isin(labels, held)
                 pos = np.column_stack([fr["x"], fr["y"]])
                 tree = cKDTree(pos[intact])
                 touching = bool(np.isfinite(tree.query(pos[types == 2],

@@ -54,6 +54,7 @@ __all__ = [
     "Piece",
     "PieceSummary",
     "pieces_from_fragments",
+    "intact_sheet",
     "intact_front",
     "BreakingEvent",
     "BreakingSummary",
@@ -583,27 +584,34 @@ def pieces_from_fragments(fragment_ids, positions, *, min_atoms: int = 2, axis: 
 
 
 # ====================================================================== breaking events
-def intact_front(fragment_ids, initial_positions, anchored, sheet, *, axis: str = "x"
-                 ) -> float | None:
+def intact_sheet(fragment_ids, anchored, sheet) -> np.ndarray:
+    """Mask of the ``sheet`` atoms whose fragment (``compute cspm/fragment/atom``; 0 =
+    crushed, in no fragment) also holds an ``anchored`` atom: the sheet still attached to
+    its fixed far end."""
+    lab = np.asarray(fragment_ids).astype(np.int64)
+    anchored, sheet = np.asarray(anchored, dtype=bool), np.asarray(sheet, dtype=bool)
+    if not lab.shape == anchored.shape == sheet.shape or lab.ndim != 1:
+        raise IcecspmError(f"fragment ids, anchored and sheet masks must have one entry per "
+                           f"atom, got shapes {lab.shape}, {anchored.shape}, {sheet.shape}")
+    return sheet & np.isin(lab, np.setdiff1d(np.unique(lab[anchored]), [0]))
+
+
+def intact_front(intact, initial_positions, *, axis: str = "x") -> float | None:
     """Front of the intact sheet in one frame: the smallest initial coordinate along ``axis``
-    of the ``sheet`` atoms whose fragment also holds an ``anchored`` atom (the fixed far end);
-    None when no sheet atom is still connected to it.
+    of the atoms in the ``intact`` mask (:func:`intact_sheet`); None when it is empty.
 
     Measured on initial positions, the front moves only when the sheet loses atoms at its
     edge: one by one when they crush (fragment id 0), by a whole piece when it cracks."""
     if axis not in AXES:
         raise IcecspmError(f"axis must be one of x, y, z, got {axis!r}")
-    lab = np.asarray(fragment_ids).astype(np.int64)
+    intact = np.asarray(intact, dtype=bool)
     p = _positions(initial_positions)
-    anchored, sheet = np.asarray(anchored, dtype=bool), np.asarray(sheet, dtype=bool)
-    if not (lab.shape == anchored.shape == sheet.shape == (len(p),)):
-        raise IcecspmError(f"fragment ids, anchored and sheet masks must have one entry per "
-                           f"atom ({len(p)}), got {lab.shape}, {anchored.shape}, {sheet.shape}")
-    held = np.setdiff1d(np.unique(lab[anchored]), [0])
-    connected = sheet & np.isin(lab, held)
-    if not np.any(connected):
+    if intact.shape != (len(p),):
+        raise IcecspmError(f"the intact mask must have one entry per atom ({len(p)}), got "
+                           f"shape {intact.shape}")
+    if not np.any(intact):
         return None
-    return float(p[connected, AXES.index(axis)].min())
+    return float(p[intact, AXES.index(axis)].min())
 
 
 @dataclass(frozen=True)
