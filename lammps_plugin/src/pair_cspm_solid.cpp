@@ -5,6 +5,7 @@
 
 #include "cspm_correction.h"
 #include "fix_cspm_solid.h"
+#include "vector_power.h"
 
 #include "atom_mass.h"
 #include "atom.h"
@@ -501,7 +502,7 @@ void PairCSPMSolid::compute(int eflag, int vflag)
   }
 
   prepare_stress();
-  if (artstress_eps > 0.0 && artstress_integer_exponent == 0) update_reverse_slots();
+  if (artstress_eps > 0.0) fill_artstress_powers();
   if (plane) pass_forces<2>(advance);
   else pass_forces<3>(advance);
 }
@@ -763,6 +764,7 @@ void PairCSPMSolid::pass_gradients(const double *density, bool advance)
     xsph[i][1] = xsph_eps * xs[1];
     xsph[i][2] = xsph_eps * xs[2];
   }
+  neighbour_kernels.count = cached;
 
   if (!advance) return;
   const double dt = update->dt;
@@ -831,6 +833,29 @@ void PairCSPMSolid::prepare_stress()
   }
 }
 
+// f_ij^n depends on r_ij only; formed for every entry of the kernel cache at once (entries whose
+// pair needs no artificial stress included: the vectorised run costs less than a test per pair)
+void PairCSPMSolid::fill_artstress_powers()
+{
+  NeighbourKernels &nk = neighbour_kernels;
+  const int count = nk.count;
+  nk.grow_artstress_powers(count);
+  const double *const w = nk.w.data();
+  double *const power = nk.artstress_power.data();
+  const double inv_w_dx = 1.0 / kernel_at_spacing;
+  if (artstress_integer_exponent > 0) {
+    const int n = artstress_integer_exponent;
+    for (int e = 0; e < count; e++) {
+      const double f = w[e] * inv_w_dx;
+      double fn = f;
+      for (int k = 1; k < n; k++) fn *= f;
+      power[e] = fn;
+    }
+  } else {
+    scaled_powers(count, w, inv_w_dx, artstress_exponent, power);
+  }
+}
+
 /* ---------------------------------------------------------------------------------------------
    pass 2: forces
 ------------------------------------------------------------------------------------------------ */
@@ -850,7 +875,6 @@ void PairCSPMSolid::pass_forces(bool advance)
   const bool viscous = (visc_alpha > 0.0 || visc_beta > 0.0);
   const bool with_artstress = artstress_eps > 0.0;
   const bool difference_form = (form == MomentumForm::DIFFERENCE);
-  const double inv_w_dx = 1.0 / kernel_at_spacing;
   const double inv_h = 1.0 / h;
   const int inum = list->inum;
   const int *ilist = list->ilist;
@@ -872,13 +896,7 @@ void PairCSPMSolid::pass_forces(bool advance)
   const double *const cached_dw_over_r = neighbour_kernels.dw_over_r.data();
   const double *const cached_g = neighbour_kernels.gradient_weight.data();    // cspm2
   const char *const art_nonzero = with_artstress ? artificial_nonzero.data() : nullptr;
-  // shared f^n of owned pairs (non-integer n; else the product loop costs less than the lookup)
-  const bool share_factor = with_artstress && artstress_integer_exponent == 0;
-  const int nlocal = atom->nlocal;
-  if (share_factor) std::fill(pair_factor.begin(), pair_factor.end(), -1.0);
-  const int *const slot_offset = share_factor ? neighbour_offset.data() : nullptr;
-  const int *const reverse = share_factor ? reverse_slot.data() : nullptr;
-  double *const factor_of_slot = share_factor ? pair_factor.data() : nullptr;
+  const double *const cached_power = with_artstress ? neighbour_kernels.artstress_power.data() : nullptr;
   // members copied to locals: the stores into the bond flags could otherwise alias them
   const Correction corr = correction;
   const double *const mass = mass_of;
@@ -1050,17 +1068,7 @@ void PairCSPMSolid::pass_forces(bool advance)
       }
       if (art_pair) {
         const double *art_j = artificial[j];
-        double fn;
-        if (share_factor) {
-          // formed by an owned j before (r_ji = r_ij), else here
-          const int here = slot_offset[i] + cached_slot[e];
-          const int there = j < nlocal && reverse[here] >= 0 ? slot_offset[j] + reverse[here] : -1;
-          fn = there >= 0 ? factor_of_slot[there] : -1.0;
-          if (fn < 0.0) fn = artstress_factor(cached_w[e] * inv_w_dx);
-          factor_of_slot[here] = fn;
-        } else {
-          fn = artstress_factor(cached_w[e] * inv_w_dx);
-        }
+        const double fn = cached_power[e];
         for (int k = 0; k < 6; k++) T[k] += (art_i[k] + art_j[k]) * fn;
       }
       // in 2D T, A^{-1} and the gradient are in-plane: their z parts are not formed
@@ -1125,40 +1133,6 @@ void PairCSPMSolid::update_displacements()
   }
   comm_mode = CommMode::DISPLACEMENT;
   comm->forward_comm(this, 3);
-}
-
-// the slot of i in the neighbour list of each owned neighbour j, after each neighbour build
-// (the lists do not change in between)
-void PairCSPMSolid::update_reverse_slots()
-{
-  const int nlocal = atom->nlocal;
-  const int *numneigh = list->numneigh;
-  int **firstneigh = list->firstneigh;
-  if (reverse_slot_build == neighbor->ncalls && static_cast<int>(neighbour_offset.size()) == nlocal + 1) return;
-  neighbour_offset.assign(nlocal + 1, 0);
-  int total = 0;
-  for (int i = 0; i < nlocal; i++) {
-    neighbour_offset[i] = total;
-    total += numneigh[i];
-  }
-  neighbour_offset[nlocal] = total;
-  reverse_slot.assign(total, -1);
-  pair_factor.assign(total, -1.0);
-  for (int i = 0; i < nlocal; i++) {
-    const int *jlist = firstneigh[i];
-    for (int jj = 0; jj < numneigh[i]; jj++) {
-      const int j = jlist[jj] & NEIGHMASK;
-      if (j >= nlocal || reverse_slot[neighbour_offset[i] + jj] >= 0) continue;
-      const int *klist = firstneigh[j];
-      for (int kk = 0; kk < numneigh[j]; kk++) {
-        if ((klist[kk] & NEIGHMASK) != i) continue;
-        reverse_slot[neighbour_offset[i] + jj] = kk;
-        reverse_slot[neighbour_offset[j] + kk] = jj;
-        break;
-      }
-    }
-  }
-  reverse_slot_build = neighbor->ncalls;
 }
 
 // Keeps the reference pairs and M_i^{-1} of every owned atom equal to what the current
@@ -1742,7 +1716,7 @@ double PairCSPMSolid::memory_usage()
   const NeighbourKernels &nk = neighbour_kernels;
   bytes += static_cast<double>(nk.j.capacity() + nk.slot.capacity()) * sizeof(int) +
       static_cast<double>(nk.r.capacity() + nk.w.capacity() + nk.dw_over_r.capacity() +
-                          nk.gradient_weight.capacity()) * sizeof(double);
+                          nk.gradient_weight.capacity() + nk.artstress_power.capacity()) * sizeof(double);
   bytes += static_cast<double>(kernels_begin.capacity() + kernels_end.capacity() +
                                bond_offset.capacity() + hourglass_begin.capacity() +
                                hourglass_end.capacity()) * sizeof(int);
@@ -1751,9 +1725,7 @@ double PairCSPMSolid::memory_usage()
       static_cast<double>(hourglass_pairs.capacity()) * sizeof(HourglassPair) +
       static_cast<double>(hourglass_inverse.capacity()) * sizeof(double) +
       static_cast<double>(hourglass_used.capacity()) * sizeof(int) +
-      static_cast<double>(hourglass_stale.capacity()) * sizeof(char) +
-      static_cast<double>(neighbour_offset.capacity() + reverse_slot.capacity()) * sizeof(int) +
-      static_cast<double>(pair_factor.capacity()) * sizeof(double);
+      static_cast<double>(hourglass_stale.capacity()) * sizeof(char);
   return bytes;
 }
 

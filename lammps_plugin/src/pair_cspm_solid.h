@@ -161,14 +161,18 @@ class PairCSPMSolid : public LAMMPS_NS::Pair {
   // step in pass 1 and reused by pass 2 (positions do not change between the passes); one
   // array per quantity (the kernel is evaluated over a contiguous run of r), they only grow,
   // kernels_begin/end delimit each atom's entries of this step. With cspm2 also the weights
-  // g_ij of pass 1 (the rows of i do not change before pass 2), DIM per entry, for intact pairs
+  // g_ij of pass 1 (the rows of i do not change before pass 2), DIM per entry, for intact pairs;
+  // with artificial stress the factor f_ij^n of each entry, formed at the start of pass 2 over
+  // all entries at once (vector_power.h)
   struct NeighbourKernels {
+    int count = 0;                     // entries of this step (all atoms)
     std::vector<int> j;                // neighbour index (owned or ghost)
     std::vector<int> slot;             // index in the neighbour list of i (bond flags)
     std::vector<double> r;             // r_ij
     std::vector<double> w;             // W(r_ij)
     std::vector<double> dw_over_r;     // W'(r_ij) / r_ij
     std::vector<double> gradient_weight;    // cspm2: g_ij (DIM per entry)
+    std::vector<double> artstress_power;    // artificial stress: f_ij^n, f_ij = W(r_ij)/W(dx)
     void grow(std::size_t n)
     {
       if (j.size() >= n) return;
@@ -181,6 +185,10 @@ class PairCSPMSolid : public LAMMPS_NS::Pair {
     void grow_gradient_weights(std::size_t n, int dim)
     {
       if (gradient_weight.size() < n * dim) gradient_weight.resize(n * dim);
+    }
+    void grow_artstress_powers(std::size_t n)
+    {
+      if (artstress_power.size() < n) artstress_power.resize(n);
     }
   };
   NeighbourKernels neighbour_kernels;
@@ -210,16 +218,6 @@ class PairCSPMSolid : public LAMMPS_NS::Pair {
   double hourglass_cache_box[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};    // periodic lengths, tilts
   double **reference_image = nullptr;       // x - u: X in the current periodic image, owned + ghost
 
-  // artificial stress with a non-integer exponent: f^n depends on r_ij only, the same from i
-  // and from j, so for a pair of owned atoms the owner processed second in pass 2 takes the
-  // pow of the first. Slots are neighbour-list positions (neighbour_offset[i] + jj);
-  // reverse_slot gives the slot of i in the list of an owned j (-1: none), rebuilt after each
-  // neighbour build; pair_factor holds this step's f^n per slot (-1: not formed)
-  std::vector<int> neighbour_offset;
-  std::vector<int> reverse_slot;
-  std::vector<double> pair_factor;
-  LAMMPS_NS::bigint reverse_slot_build = -1;    // neighbor->ncalls of reverse_slot
-
   FixCSPMSolid *fix = nullptr;
   CommMode comm_mode = CommMode::STATE;
   double dt_stable_local = 0.0;
@@ -239,7 +237,6 @@ class PairCSPMSolid : public LAMMPS_NS::Pair {
   void prepare_stress();
   template <int DIM> void pass_forces(bool advance);
   void update_displacements();
-  void update_reverse_slots();
   void update_hourglass_cache();
   void build_hourglass_entries(int i, int first);
   // TERMS: hourglass_terms(DIM, hourglass_fit), known at compile time
@@ -247,16 +244,9 @@ class PairCSPMSolid : public LAMMPS_NS::Pair {
   template <int DIM, int TERMS> void add_hourglass_forces(int i, const char *bonded, double *force);
   double reference_volume(int i) const;
   double atom_mass(int i) const;
-  // f^n of the artificial stress, f = W(r)/W(dx): repeated products for integer n (Gray's 4)
-  double artstress_factor(double f) const
-  {
-    if (artstress_integer_exponent > 0) {
-      double fn = f;
-      for (int k = 1; k < artstress_integer_exponent; k++) fn *= f;
-      return fn;
-    }
-    return std::pow(f, artstress_exponent);
-  }
+  // f_ij^n of every cached neighbour entry, f = W(r)/W(dx): repeated products for integer n
+  // (Gray's 4), else exp(n ln f) over the whole run (vector_power.h)
+  void fill_artstress_powers();
   int artstress_integer_exponent = 4;    // n if n is a small integer, else 0
   void set_artstress_exponent(double n)
   {
