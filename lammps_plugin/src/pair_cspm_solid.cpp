@@ -68,7 +68,6 @@ PairCSPMSolid::~PairCSPMSolid()
   memory->destroy(mass_of);
   memory->destroy(volume_of);
   memory->destroy(inverse_density);
-  memory->destroy(sound_speed_of);
   memory->destroy(fragment_label);
   memory->destroy(displacement);
   memory->destroy(hourglass_map);
@@ -414,7 +413,6 @@ void PairCSPMSolid::grow_work_arrays()
   memory->destroy(mass_of);
   memory->destroy(volume_of);
   memory->destroy(inverse_density);
-  memory->destroy(sound_speed_of);
   memory->destroy(fragment_label);
   memory->destroy(displacement);
   memory->destroy(hourglass_map);
@@ -431,7 +429,6 @@ void PairCSPMSolid::grow_work_arrays()
   memory->create(mass_of, nmax_alloc, "cspm/solid:mass_of");
   memory->create(volume_of, nmax_alloc, "cspm/solid:volume_of");
   memory->create(inverse_density, nmax_alloc, "cspm/solid:inverse_density");
-  memory->create(sound_speed_of, nmax_alloc, "cspm/solid:sound_speed_of");
   memory->create(correction_inverse, nmax_alloc, 6, "cspm/solid:correction_inverse");
   memory->create(quadratic_rows, nmax_alloc, 3 * kMaxQuadraticTerms, "cspm/solid:quadratic_rows");
   memory->create(total_stress, nmax_alloc, 6, "cspm/solid:total_stress");
@@ -813,7 +810,6 @@ void PairCSPMSolid::prepare_stress()
     if (!solid_type[type[i]]) continue;
     const double *sigma = total_stress[i];
     inverse_density[i] = 1.0 / rho[i];
-    sound_speed_of[i] = materials[type[i]].bulk_sound_speed;
     // sigma_i A_i^{-1} (row-major 3x3): the stress paired with the first-order gradient
     // (cspm2 pairs the stress with its own weights in pass 2)
     if (correction != Correction::CSPM2) {
@@ -864,255 +860,6 @@ void PairCSPMSolid::fill_artstress_powers()
    pass 2: forces
 ------------------------------------------------------------------------------------------------ */
 
-namespace {
-
-// What the pass-2 pair loop of one atom i reads: the columns of the per-atom arrays of the
-// neighbours j (PairCSPMSolid::PairColumns), the per-atom scalars, the kernel cache, and the
-// values of i
-struct PairTermsInput {
-  const PairCSPMSolid::PairColumns *columns;
-  const double *rho, *mass, *inv_rho, *volume, *sound;
-  const int *cached_j;
-  const double *cached_w, *cached_dw_over_r, *cached_g, *cached_power;
-  double xi[3], vi[3], sc_i[9], ainv_i[6], sigma_i[6], art_i[6];
-  double rho_i, inv_rho_i, c_i, mass_i, volume_i;
-  double h, eta_sq, alpha, beta;
-  double viscous;    // 1 with viscosity, else 0
-};
-
-// Pass 2, the intact pairs of one atom i, entries [first, last) of the kernel cache: the
-// stress term and the dissipative and stabilising terms of each pair, written per entry to out
-// (component k at k * stride + e - first, then -phi of approaching pairs, else 0). No branch,
-// call or other store, out restrict and every column of the neighbours' per-atom arrays read
-// through its own pointer (x_j, v_j, ... are separate arrays to the compiler, each gathered with
-// one instruction), so the loop vectorises. Every entry is formed; pass_forces uses those whose
-// bond is intact. The operations per pair are those of the pair loop before this split:
-//   stress:  symmetric first order  m_j/(rho_i rho_j) (sigma_i A_i^{-1} + sigma_j A_j^{-1}) grad W
-//            difference first order m_j/(rho_i rho_j) (sigma_j - sigma_i) A_i^{-1} grad W
-//            symmetric cspm2        (V_i sigma_i g_ij - V_j sigma_j g_ji) / m_i
-//            difference cspm2       (sigma_j - sigma_i) g_ij / rho_i
-//   dissipative: m_j (-Pi_ij I + (R_i + R_j) f_ij^n) G_ij, Pi_ij only for approaching pairs,
-//            G_ij = (A_i^{-1} + A_j^{-1})/2 grad W (first order; A^{-1} = I with correction
-//            none, which gives grad W exactly), grad W (cspm2)
-template <int DIM, bool SECOND_ORDER, bool DIFFERENCE, bool ARTSTRESS>
-void intact_pair_terms_of(const PairTermsInput &in, int first, int last, int stride, double *__restrict out)
-{
-  constexpr int NTERMS = DIM == 2 ? 5 : 9;    // cspm2 basis terms
-  const PairCSPMSolid::PairColumns &col = *in.columns;
-  const double *const *const xcol = col.x;
-  const double *const *const vcol = col.v;
-  const double *const *const sccol = col.stress_correction;
-  const double *const *const aicol = col.correction_inverse;
-  const double *const *const sgcol = col.total_stress;
-  const double *const *const artcol = col.artificial;
-  const double *const *const rowcol = col.quadratic_rows;
-  const double *const rho = in.rho;
-  const double *const mass = in.mass;
-  const double *const inv_rho = in.inv_rho;
-  const double *const volume = in.volume;
-  const double *const sound = in.sound;
-  const int *const cached_j = in.cached_j;
-  const double *const cached_w = in.cached_w;
-  const double *const cached_dw_over_r = in.cached_dw_over_r;
-  const double *const cached_g = in.cached_g;
-  const double *const cached_power = in.cached_power;
-  const double *const xi = in.xi;
-  const double *const vi = in.vi;
-  const double *const sc_i = in.sc_i;
-  const double *const ainv_i = in.ainv_i;
-  const double *const sigma_i = in.sigma_i;
-  const double *const art_i = in.art_i;
-  const double rho_i = in.rho_i, inv_rho_i = in.inv_rho_i, c_i = in.c_i;
-  const double mass_i = in.mass_i, volume_i = in.volume_i;
-  const double vi_over_mi = volume_i / mass_i;
-  const double h = in.h, inv_h = 1.0 / in.h, eta_sq = in.eta_sq;
-  const double alpha = in.alpha, beta = in.beta, viscous = in.viscous;
-
-  for (int e = first; e < last; e++) {
-    const int j = cached_j[e];
-    const int j3 = 3 * j, j6 = 6 * j, j9 = 9 * j, jrows = 3 * kMaxQuadraticTerms * j;
-    double d[3] = {0.0, 0.0, 0.0}, dv[3] = {0.0, 0.0, 0.0};
-    for (int k = 0; k < DIM; k++) {
-      d[k] = xi[k] - xcol[k][j3];
-      dv[k] = vi[k] - vcol[k][j3];
-    }
-    const double fac = cached_dw_over_r[e];
-    const double grad[3] = {fac * d[0], fac * d[1], fac * d[2]};
-    double dvdx = dv[0] * d[0] + dv[1] * d[1];
-    if (DIM == 3) dvdx += dv[2] * d[2];
-    const double mj = mass[j];
-
-    // stress term
-    double s[3] = {0.0, 0.0, 0.0};
-    if (SECOND_ORDER) {
-      double g_ij[3] = {0.0, 0.0, 0.0};
-      for (int a = 0; a < DIM; a++) g_ij[a] = cached_g[DIM * e + a];
-      double sigma_j[6];
-      for (int k = 0; k < 6; k++) sigma_j[k] = sgcol[k][j6];
-      if (DIFFERENCE) {
-        double dsig[6], dg[3];
-        for (int k = 0; k < 6; k++) dsig[k] = sigma_j[k] - sigma_i[k];
-        sym_apply_in<DIM>(dsig, g_ij, dg);
-        for (int k = 0; k < DIM; k++) s[k] = inv_rho_i * dg[k];
-      } else {
-        // g_ji with the rows of j at p_ji = x_ij / h (quadratic_weight, column by column)
-        const double p_ji[3] = {d[0] * inv_h, d[1] * inv_h, d[2] * inv_h};
-        double q[kMaxQuadraticTerms];
-        quadratic_basis(p_ji, DIM, q);
-        const double factor = volume_i * cached_w[e] * inv_h;
-        double g_ji[3] = {0.0, 0.0, 0.0};
-        for (int k = 0; k < DIM; k++) {
-          double sum = 0.0;
-          for (int a = 0; a < NTERMS; a++) sum += rowcol[k * NTERMS + a][jrows] * q[a];
-          g_ji[k] = factor * sum;
-        }
-        double s_g_i[3], s_g_j[3];
-        sym_apply_in<DIM>(sigma_i, g_ij, s_g_i);
-        sym_apply_in<DIM>(sigma_j, g_ji, s_g_j);
-        const double vj_over_mi = volume[j] / mass_i;
-        for (int k = 0; k < DIM; k++) s[k] = vi_over_mi * s_g_i[k] - vj_over_mi * s_g_j[k];
-      }
-    } else {
-      const double scale = mj * inv_rho_i * inv_rho[j];
-      if (DIFFERENCE) {
-        double gi[3], dsig[6], dg[3];
-        sym_apply_in<DIM>(ainv_i, grad, gi);
-        for (int k = 0; k < 6; k++) dsig[k] = sgcol[k][j6] - sigma_i[k];
-        sym_apply_in<DIM>(dsig, gi, dg);
-        for (int k = 0; k < DIM; k++) s[k] = scale * dg[k];
-      } else {
-        for (int a = 0; a < DIM; a++) {
-          double row = (sc_i[3 * a] + sccol[3 * a][j9]) * grad[0] + (sc_i[3 * a + 1] + sccol[3 * a + 1][j9]) * grad[1];
-          if (DIM == 3) row += (sc_i[3 * a + 2] + sccol[3 * a + 2][j9]) * grad[2];
-          s[a] = scale * row;
-        }
-      }
-    }
-
-    // dissipative and stabilising terms: T = -Pi I + (R_i + R_j) f^n (in 2D the in-plane
-    // components only); the selects are of constants, so nothing moves under a branch
-    const double rsq = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
-    const double phi = h * dvdx / (rsq + eta_sq);
-    const double c_mean = 0.5 * (c_i + sound[j]);
-    const double rho_mean = 0.5 * (rho_i + rho[j]);
-    const double approaching = dvdx < 0.0 ? viscous : 0.0;
-    const double visc = approaching * ((-alpha * c_mean * phi + beta * phi * phi) / rho_mean);
-    double T[6] = {-visc, -visc, -visc, 0.0, 0.0, 0.0};
-    if (ARTSTRESS) {
-      const double fn = cached_power[e];
-      T[XX] += (art_i[XX] + artcol[XX][j6]) * fn;
-      T[YY] += (art_i[YY] + artcol[YY][j6]) * fn;
-      T[XY] += (art_i[XY] + artcol[XY][j6]) * fn;
-      if (DIM == 3) {
-        T[ZZ] += (art_i[ZZ] + artcol[ZZ][j6]) * fn;
-        T[XZ] += (art_i[XZ] + artcol[XZ][j6]) * fn;
-        T[YZ] += (art_i[YZ] + artcol[YZ][j6]) * fn;
-      }
-    }
-    double gpair[3] = {0.0, 0.0, 0.0};
-    if (SECOND_ORDER) {
-      for (int k = 0; k < DIM; k++) gpair[k] = grad[k];
-    } else {
-      double ainv_j[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0}, gi[3], gj[3];
-      ainv_j[XX] = aicol[XX][j6];
-      ainv_j[YY] = aicol[YY][j6];
-      ainv_j[XY] = aicol[XY][j6];
-      if (DIM == 3) {
-        ainv_j[ZZ] = aicol[ZZ][j6];
-        ainv_j[XZ] = aicol[XZ][j6];
-        ainv_j[YZ] = aicol[YZ][j6];
-      }
-      sym_apply_in<DIM>(ainv_i, grad, gi);
-      sym_apply_in<DIM>(ainv_j, grad, gj);
-      for (int k = 0; k < DIM; k++) gpair[k] = 0.5 * (gi[k] + gj[k]);
-    }
-    double tg[3];
-    sym_apply_in<DIM>(T, gpair, tg);
-    const int slot = e - first;
-    for (int k = 0; k < DIM; k++) out[k * stride + slot] = s[k] + mj * tg[k];
-    out[3 * stride + slot] = -phi * approaching;
-  }
-}
-
-}    // namespace
-
-// the values of owned atom i and the arrays pass 2 reads, then its pair terms (pair_work)
-template <int DIM, bool SECOND_ORDER, bool DIFFERENCE, bool ARTSTRESS>
-void PairCSPMSolid::intact_pair_terms(int i, int first, int last)
-{
-  PairTermsInput in;
-  in.columns = &pair_columns;
-  in.rho = atom->rho;
-  in.mass = mass_of;
-  in.inv_rho = inverse_density;
-  in.volume = volume_of;
-  in.sound = sound_speed_of;
-  in.cached_j = neighbour_kernels.j.data();
-  in.cached_w = neighbour_kernels.w.data();
-  in.cached_dw_over_r = neighbour_kernels.dw_over_r.data();
-  in.cached_g = neighbour_kernels.gradient_weight.data();
-  in.cached_power = ARTSTRESS ? neighbour_kernels.artstress_power.data() : nullptr;
-  for (int k = 0; k < 3; k++) {
-    in.xi[k] = atom->x[i][k];
-    in.vi[k] = atom->vest[i][k];
-  }
-  for (int k = 0; k < 9; k++) in.sc_i[k] = stress_correction[i][k];
-  for (int k = 0; k < 6; k++) {
-    in.ainv_i[k] = correction_inverse[i][k];
-    in.sigma_i[k] = total_stress[i][k];
-    in.art_i[k] = ARTSTRESS ? artificial[i][k] : 0.0;
-  }
-  in.rho_i = atom->rho[i];
-  in.inv_rho_i = inverse_density[i];
-  in.c_i = sound_speed_of[i];
-  in.mass_i = mass_of[i];
-  in.volume_i = volume_of[i];
-  in.h = kernel.smoothing_length();
-  in.eta_sq = 0.01 * in.h * in.h;
-  in.alpha = visc_alpha;
-  in.beta = visc_beta;
-  in.viscous = (visc_alpha > 0.0 || visc_beta > 0.0) ? 1.0 : 0.0;
-  intact_pair_terms_of<DIM, SECOND_ORDER, DIFFERENCE, ARTSTRESS>(in, first, last, pair_work.stride,
-                                                                   pair_work.force.data());
-}
-
-// columns of the per-atom arrays (LAMMPS 2D arrays are contiguous): x, v (3 per atom),
-// sigma A^{-1} (9), A^{-1}, sigma, R (6), cspm2 rows (3 x kMaxQuadraticTerms)
-void PairCSPMSolid::set_pair_columns()
-{
-  PairColumns &col = pair_columns;
-  for (int k = 0; k < 3; k++) {
-    col.x[k] = atom->x[0] + k;
-    col.v[k] = atom->vest[0] + k;
-  }
-  for (int k = 0; k < 9; k++) col.stress_correction[k] = stress_correction[0] + k;
-  for (int k = 0; k < 6; k++) {
-    col.correction_inverse[k] = correction_inverse[0] + k;
-    col.total_stress[k] = total_stress[0] + k;
-    col.artificial[k] = artificial[0] + k;
-  }
-  for (int k = 0; k < 3 * kMaxQuadraticTerms; k++) col.quadratic_rows[k] = quadratic_rows[0] + k;
-}
-
-// the intact_pair_terms instance for the settings of this run
-template <int DIM>
-PairCSPMSolid::PairTerms PairCSPMSolid::pair_terms_for() const
-{
-  const bool second = correction == Correction::CSPM2;
-  const bool difference = form == MomentumForm::DIFFERENCE;
-  const bool art = artstress_eps > 0.0;
-  if (second) {
-    if (difference) return art ? &PairCSPMSolid::intact_pair_terms<DIM, true, true, true>
-                               : &PairCSPMSolid::intact_pair_terms<DIM, true, true, false>;
-    return art ? &PairCSPMSolid::intact_pair_terms<DIM, true, false, true>
-               : &PairCSPMSolid::intact_pair_terms<DIM, true, false, false>;
-  }
-  if (difference) return art ? &PairCSPMSolid::intact_pair_terms<DIM, false, true, true>
-                             : &PairCSPMSolid::intact_pair_terms<DIM, false, true, false>;
-  return art ? &PairCSPMSolid::intact_pair_terms<DIM, false, false, true>
-             : &PairCSPMSolid::intact_pair_terms<DIM, false, false, false>;
-}
-
 // DIM = 2: the z components of positions, velocities and forces are not touched
 template <int DIM>
 void PairCSPMSolid::pass_forces(bool advance)
@@ -1126,6 +873,9 @@ void PairCSPMSolid::pass_forces(bool advance)
   const double h = kernel.smoothing_length();
   const double eta_sq = 0.01 * h * h;
   const bool viscous = (visc_alpha > 0.0 || visc_beta > 0.0);
+  const bool with_artstress = artstress_eps > 0.0;
+  const bool difference_form = (form == MomentumForm::DIFFERENCE);
+  const double inv_h = 1.0 / h;
   const int inum = list->inum;
   const int *ilist = list->ilist;
   tagint *tag = atom->tag;
@@ -1142,11 +892,17 @@ void PairCSPMSolid::pass_forces(bool advance)
   const int *const cached_j = neighbour_kernels.j.data();
   const int *const cached_slot = neighbour_kernels.slot.data();
   const double *const cached_r = neighbour_kernels.r.data();
+  const double *const cached_w = neighbour_kernels.w.data();
   const double *const cached_dw_over_r = neighbour_kernels.dw_over_r.data();
+  const double *const cached_g = neighbour_kernels.gradient_weight.data();    // cspm2
+  const char *const art_nonzero = with_artstress ? artificial_nonzero.data() : nullptr;
+  const double *const cached_power = with_artstress ? neighbour_kernels.artstress_power.data() : nullptr;
   // members copied to locals: the stores into the bond flags could otherwise alias them
+  const Correction corr = correction;
   const double *const mass = mass_of;
-  const PairTerms pair_terms = pair_terms_for<DIM>();
-  set_pair_columns();
+  const double *const inv_rho = inverse_density;
+  double **const sc = stress_correction;
+  double **const ainv = correction_inverse;
 
   dt_stable_local = 1.0e300;
   for (int ii = 0; ii < inum; ii++) {
@@ -1154,9 +910,15 @@ void PairCSPMSolid::pass_forces(bool advance)
     const int itype = type[i];
     if (!solid_type[itype]) continue;
     const ElasticMaterial &mat_i = materials[itype];
+    const double *ainv_i = ainv[i];
+    const double *sigma_i = total_stress[i];
+    const double *sc_i = sc[i];
+    const double *art_i = artificial[i];
+    const bool art_nonzero_i = with_artstress && art_nonzero[i];
     const double *xi = x0 + 3 * i;
     const double *vi = vest0 + 3 * i;
     const double rho_i = rho[i];
+    const double inv_rho_i = inv_rho[i];
     double acc[3] = {0.0, 0.0, 0.0};
     double contact[3] = {0.0, 0.0, 0.0};
     double phi_max = 0.0;
@@ -1164,30 +926,20 @@ void PairCSPMSolid::pass_forces(bool advance)
     const double *r0 = damage_on ? bond_length.data() + bond_offset[i] : nullptr;
     const bool i_broken = damage_on && damage[i] >= broken_damage;
     const bool i_breakable = !unbreakable_type[itype];
-    const int first = kernels_begin[i];
     const int last = kernels_end[i];
-    pair_work.grow(last - first);
-    const int stride = pair_work.stride;
-    char *const intact_of = pair_work.intact.data();
-    double *const extra = pair_work.extra.data();
-    // bonds (with damage): break what fails now; broken or never bonded pairs get the contact
-    // force and, in contact, the viscosity (kept per entry in extra, in the order of the list)
-    if (bonded) {
-      for (int e = first; e < last; e++) {
-        const int slot = e - first;
-        const int j = cached_j[e];
-        const int jtype = type[j];
-        const double *xj = x0 + 3 * j;
-        const double *vj = vest0 + 3 * j;
-        // x_ij and (v_i - v_j) . x_ij, formed only where needed: most pairs are intact and
-        // their bond holds, which the stretch and damage tests decide from r and D alone
-        double d[3] = {0.0, 0.0, 0.0};
-        auto approach_rate = [&]() {
-          for (int k = 0; k < DIM; k++) d[k] = xi[k] - xj[k];
-          double rate = (vi[0] - vj[0]) * d[0] + (vi[1] - vj[1]) * d[1];
-          if (DIM == 3) rate += (vi[2] - vj[2]) * d[2];
-          return rate;
-        };
+    for (int e = kernels_begin[i]; e < last; e++) {
+      const int j = cached_j[e];
+      const int jtype = type[j];
+      const double *xj = x0 + 3 * j;
+      const double *vj = vest0 + 3 * j;
+      double d[3] = {xi[0] - xj[0], xi[1] - xj[1], 0.0};
+      if (DIM == 3) d[2] = xi[2] - xj[2];
+      const double fac = cached_dw_over_r[e];
+      const double grad[3] = {fac * d[0], fac * d[1], fac * d[2]};
+      double dvdx = (vi[0] - vj[0]) * d[0] + (vi[1] - vj[1]) * d[1];
+      if (DIM == 3) dvdx += (vi[2] - vj[2]) * d[2];
+
+      if (bonded) {
         // a bond breaks for good once either end is fully damaged or it is stretched beyond
         // the tensile failure strain (symmetric in i and j, so both owners decide alike
         // without communication)
@@ -1197,75 +949,141 @@ void PairCSPMSolid::pass_forces(bool advance)
         if (intact && advance &&
             ((r > break_factor * r0[jj] && i_breakable && !unbreakable_type[jtype]) || i_broken ||
              damage[j] >= broken_damage) &&
-            (bond_break == BondBreak::ANY || approach_rate() > 0.0)) {
+            (bond_break == BondBreak::ANY || dvdx > 0.0)) {
           bonded[jj] = 0;
           intact = false;
           if (hourglass_rebuild) hourglass_rebuild[i] = 1;    // its reference pairs and M_i change
           fix->remove_partner(i, tag[j]);
         }
-        intact_of[slot] = intact ? 1 : 0;
-        if (intact) continue;
-        const double dvdx = approach_rate();
-        const double fac = cached_dw_over_r[e];
-        const double grad[3] = {fac * d[0], fac * d[1], fac * d[2]};
-        for (int k = 0; k < DIM; k++) extra[k * stride + slot] = 0.0;
-        // broken or never bonded: repulsive contact only (push, never pull), plus viscosity
-        // while in contact
-        if (r < contact_range) {
-          const double stiffness = contact_scale * contact_area * 0.5 *
-              (mat_i.youngs_modulus + materials[jtype].youngs_modulus);
-          const double inv_r = 1.0 / r;
-          const double reduced_mass =
-              with_reduced_mass ? mass[i] * mass[j] / (mass[i] + mass[j]) : 0.0;
-          // spring + normal dashpot at the damping ratio zeta of the pair's reduced mass,
-          // never pulling: an inelastic contact that does not bounce
-          double normal_force = stiffness * (contact_range - r);
-          if (contact_damping > 0.0) {
-            const double dashpot = 2.0 * contact_damping * std::sqrt(stiffness * reduced_mass);
-            normal_force = std::fmax(0.0, normal_force - dashpot * dvdx * inv_r);
-          }
-          for (int k = 0; k < DIM; k++) contact[k] += normal_force * inv_r * d[k];
-          if (with_friction) {
-            // Coulomb friction against the tangential sliding velocity, |F_t| <= mu |F_n|;
-            // below the slip limit a viscous stick force that at most halves the pair's
-            // relative tangential velocity in one step (stable at any stiffness)
-            double slip[3] = {0.0, 0.0, 0.0};
-            const double closing = dvdx * inv_r * inv_r;
-            for (int k = 0; k < DIM; k++) slip[k] = (vi[k] - vj[k]) - closing * d[k];
-            const double slip_speed =
-                std::sqrt(slip[0] * slip[0] + slip[1] * slip[1] + slip[2] * slip[2]);
-            if (slip_speed > 0.0) {
-              const double stick = 0.5 * reduced_mass / update->dt * slip_speed;
-              const double tangential = std::fmin(contact_friction * normal_force, stick) / slip_speed;
-              for (int k = 0; k < DIM; k++) contact[k] -= tangential * slip[k];
+        if (!intact) {
+          // broken or never bonded: repulsive contact only (push, never pull), plus viscosity
+          // while in contact
+          if (r < contact_range) {
+            const double stiffness = contact_scale * contact_area * 0.5 *
+                (mat_i.youngs_modulus + materials[jtype].youngs_modulus);
+            const double inv_r = 1.0 / r;
+            const double reduced_mass =
+                with_reduced_mass ? mass[i] * mass[j] / (mass[i] + mass[j]) : 0.0;
+            // spring + normal dashpot at the damping ratio zeta of the pair's reduced mass,
+            // never pulling: an inelastic contact that does not bounce
+            double normal_force = stiffness * (contact_range - r);
+            if (contact_damping > 0.0) {
+              const double dashpot = 2.0 * contact_damping * std::sqrt(stiffness * reduced_mass);
+              normal_force = std::fmax(0.0, normal_force - dashpot * dvdx * inv_r);
+            }
+            for (int k = 0; k < DIM; k++) contact[k] += normal_force * inv_r * d[k];
+            if (with_friction) {
+              // Coulomb friction against the tangential sliding velocity, |F_t| <= mu |F_n|;
+              // below the slip limit a viscous stick force that at most halves the pair's
+              // relative tangential velocity in one step (stable at any stiffness)
+              double slip[3] = {0.0, 0.0, 0.0};
+              const double closing = dvdx * inv_r * inv_r;
+              for (int k = 0; k < DIM; k++) slip[k] = (vi[k] - vj[k]) - closing * d[k];
+              const double slip_speed =
+                  std::sqrt(slip[0] * slip[0] + slip[1] * slip[1] + slip[2] * slip[2]);
+              if (slip_speed > 0.0) {
+                const double stick = 0.5 * reduced_mass / update->dt * slip_speed;
+                const double tangential = std::fmin(contact_friction * normal_force, stick) / slip_speed;
+                for (int k = 0; k < DIM; k++) contact[k] -= tangential * slip[k];
+              }
             }
           }
-        }
-        // the viscosity damps the contact only: separate bodies approaching each other
-        // inside the kernel support but not yet touching feel nothing
-        if (viscous && dvdx < 0.0 && r < contact_range) {
-          const double rsq = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
-          const double phi = h * dvdx / (rsq + eta_sq);
-          const double c_mean = 0.5 * (mat_i.bulk_sound_speed + materials[jtype].bulk_sound_speed);
-          const double visc = (-visc_alpha * c_mean * phi + visc_beta * phi * phi) / (0.5 * (rho_i + rho[j]));
-          const double mj = mass[j];
-          for (int k = 0; k < DIM; k++) extra[k * stride + slot] = -(mj * visc * grad[k]);
-          if (-phi > phi_max) phi_max = -phi;
+          // the viscosity damps the contact only: separate bodies approaching each other
+          // inside the kernel support but not yet touching feel nothing
+          if (viscous && dvdx < 0.0 && r < contact_range) {
+            const double rsq = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+            const double phi = h * dvdx / (rsq + eta_sq);
+            const double c_mean = 0.5 * (mat_i.bulk_sound_speed + materials[jtype].bulk_sound_speed);
+            const double visc = (-visc_alpha * c_mean * phi + visc_beta * phi * phi) / (0.5 * (rho_i + rho[j]));
+            const double mj = mass[j];
+            for (int k = 0; k < DIM; k++) acc[k] -= mj * visc * grad[k];
+            if (-phi > phi_max) phi_max = -phi;
+          }
+          continue;
         }
       }
-    }
-    // the intact-pair terms of every entry, vectorised
-    (this->*pair_terms)(i, first, last);
-    // sum in the order of the list: intact pairs their terms, the others their contact viscosity
-    const double *const force = pair_work.force.data();
-    for (int slot = 0; slot < last - first; slot++) {
-      if (bonded && !intact_of[slot]) {
-        for (int k = 0; k < DIM; k++) acc[k] += extra[k * stride + slot];
-        continue;
+      const double mj = mass[j];
+      const double rho_j = rho[j];
+      if (corr == Correction::CSPM2) {
+        // g_ij with the rows of i (from pass 1: intact there, as it is here), g_ji with the rows
+        // of j (p_ji = -p_ij)
+        const double p_ji[3] = {d[0] * inv_h, d[1] * inv_h, d[2] * inv_h};
+        double g_ij[3] = {0.0, 0.0, 0.0}, g_ji[3];
+        for (int a = 0; a < DIM; a++) g_ij[a] = cached_g[DIM * e + a];
+        const double *sigma_j = total_stress[j];
+        double s_g_i[3], s_g_j[3];
+        if (difference_form) {
+          double dsig[6];
+          for (int k = 0; k < 6; k++) dsig[k] = sigma_j[k] - sigma_i[k];
+          sym_apply(dsig, g_ij, s_g_i);
+          for (int k = 0; k < DIM; k++) acc[k] += inv_rho_i * s_g_i[k];
+        } else {
+          // (1/m_i) [V_i sigma_i g_ij - V_j sigma_j g_ji]: the adjoint of L_i
+          quadratic_weight(quadratic_rows[j], DIM, p_ji, volume_of[i] * cached_w[e] * inv_h, g_ji);
+          sym_apply(sigma_i, g_ij, s_g_i);
+          sym_apply(sigma_j, g_ji, s_g_j);
+          const double vi_over_mi = volume_of[i] / mass[i];
+          const double vj_over_mi = volume_of[j] / mass[i];
+          for (int k = 0; k < DIM; k++) acc[k] += vi_over_mi * s_g_i[k] - vj_over_mi * s_g_j[k];
+        }
+      } else if (difference_form) {
+        // (1/rho_i) V_j (sigma_j - sigma_i) . A_i^{-1} grad_i W_ij
+        double gi[3];
+        if (corr == Correction::CSPM) sym_apply(ainv_i, grad, gi);
+        else for (int k = 0; k < 3; k++) gi[k] = grad[k];
+        double dsig[6];
+        for (int k = 0; k < 6; k++) dsig[k] = total_stress[j][k] - sigma_i[k];
+        double dg[3];
+        sym_apply(dsig, gi, dg);
+        const double scale = mj * inv_rho_i * inv_rho[j];
+        for (int k = 0; k < DIM; k++) acc[k] += scale * dg[k];
+      } else {
+        // m_j/(rho_i rho_j) (sigma_i A_i^{-1} + sigma_j A_j^{-1}) grad_i W_ij: the adjoint of the
+        // corrected velocity gradient and continuity, so the elastic power balances exactly
+        const double *sc_j = sc[j];
+        const double scale = mj * inv_rho_i * inv_rho[j];
+        for (int a = 0; a < DIM; a++) {
+          double row = (sc_i[3 * a] + sc_j[3 * a]) * grad[0] + (sc_i[3 * a + 1] + sc_j[3 * a + 1]) * grad[1];
+          if (DIM == 3) row += (sc_i[3 * a + 2] + sc_j[3 * a + 2]) * grad[2];
+          acc[a] += scale * row;
+        }
       }
-      for (int k = 0; k < DIM; k++) acc[k] += force[k * stride + slot];
-      const double approach_phi = force[3 * stride + slot];
-      if (approach_phi > phi_max) phi_max = approach_phi;
+
+      // dissipative and stabilising terms act on the pair gradient G_ij; the artificial stress
+      // only where R_i or R_j is nonzero (else (R_i + R_j) f^n adds nothing: no pow)
+      const bool viscous_pair = viscous && dvdx < 0.0;
+      const bool art_pair = with_artstress && (art_nonzero_i || art_nonzero[j]);
+      if (!viscous_pair && !art_pair) continue;
+      double T[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+      if (viscous_pair) {
+        const double rsq = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+        const double phi = h * dvdx / (rsq + eta_sq);
+        const double c_mean = 0.5 * (mat_i.bulk_sound_speed + materials[jtype].bulk_sound_speed);
+        const double rho_mean = 0.5 * (rho_i + rho_j);
+        const double visc = (-visc_alpha * c_mean * phi + visc_beta * phi * phi) / rho_mean;
+        T[XX] -= visc;
+        T[YY] -= visc;
+        T[ZZ] -= visc;
+        if (-phi > phi_max) phi_max = -phi;
+      }
+      if (art_pair) {
+        const double *art_j = artificial[j];
+        const double fn = cached_power[e];
+        for (int k = 0; k < 6; k++) T[k] += (art_i[k] + art_j[k]) * fn;
+      }
+      // in 2D T, A^{-1} and the gradient are in-plane: their z parts are not formed
+      double gpair[3] = {0.0, 0.0, 0.0};
+      if (corr == Correction::CSPM) {
+        double gi[3], gj[3];
+        sym_apply_in<DIM>(ainv_i, grad, gi);
+        sym_apply_in<DIM>(ainv[j], grad, gj);
+        for (int k = 0; k < DIM; k++) gpair[k] = 0.5 * (gi[k] + gj[k]);
+      } else {
+        for (int k = 0; k < DIM; k++) gpair[k] = grad[k];
+      }
+      double tg[3];
+      sym_apply_in<DIM>(T, gpair, tg);
+      for (int k = 0; k < DIM; k++) acc[k] += mj * tg[k];
     }
     const double mi = mass[i];
     for (int k = 0; k < DIM; k++) f[i][k] += mi * acc[k] + contact[k];
@@ -1894,7 +1712,7 @@ void PairCSPMSolid::read_restart(FILE *fp)
 double PairCSPMSolid::memory_usage()
 {
   double bytes = static_cast<double>(nmax_alloc) *
-      (4 * 6 + 9 + 6 + 3 + 3 + kHourglassMapValues + 2) * sizeof(double);
+      (4 * 6 + 9 + 5 + 3 + 3 + kHourglassMapValues + 2) * sizeof(double);
   const NeighbourKernels &nk = neighbour_kernels;
   bytes += static_cast<double>(nk.j.capacity() + nk.slot.capacity()) * sizeof(int) +
       static_cast<double>(nk.r.capacity() + nk.w.capacity() + nk.dw_over_r.capacity() +

@@ -88,14 +88,6 @@ class PairCSPMSolid : public LAMMPS_NS::Pair {
   // solid neighbours within the support when damage is off; owned atoms, parallel
   void fragment_labels(double *labels_out);
 
- // pointers to the components of the per-atom arrays pass 2 gathers (set_pair_columns)
-  struct PairColumns {
-    const double *x[3], *v[3];
-    const double *stress_correction[9];
-    const double *correction_inverse[6], *total_stress[6], *artificial[6];
-    const double *quadratic_rows[3 * kMaxQuadraticTerms];
-  };
-
  private:
   enum class CommMode { VOLUME_DENSITY, DENSITY, STATE, FRAGMENT, DISPLACEMENT, REFERENCE, DAMAGE };
   enum class DamageGrowth { INSTANT, RATE };
@@ -160,7 +152,6 @@ class PairCSPMSolid : public LAMMPS_NS::Pair {
   double *mass_of = nullptr;                // m_i
   double *volume_of = nullptr;              // V_i = m_i / rho_i with the pass-1 density
   double *inverse_density = nullptr;        // 1 / rho_i (current density, pass 2)
-  double *sound_speed_of = nullptr;         // bulk sound speed c0 of the material of i (pass 2)
   double **displacement = nullptr;          // u_i = x_i (unwrapped) - X_i, hourglass control
   double **hourglass_map = nullptr;         // G_i and the active flag (kHourglassMapValues)
   double *hourglass_stiffness = nullptr;    // k_i = C E_i (1 - D_i) V0_i / h^2
@@ -201,27 +192,6 @@ class PairCSPMSolid : public LAMMPS_NS::Pair {
     }
   };
   NeighbourKernels neighbour_kernels;
-
-  // pass 2 work space for one atom's run of entries, component k of entry e at
-  // k * stride + e - first: the intact-pair force terms and -phi of approaching pairs (4 rows),
-  // the contact viscosity of pairs without a bond (3 rows), the bond state
-  struct PairWork {
-    int stride = 0;
-    std::vector<double> force;
-    std::vector<double> extra;
-    std::vector<char> intact;
-    void grow(int n)
-    {
-      if (n <= stride) return;
-      stride = n;
-      force.assign(4 * static_cast<std::size_t>(n), 0.0);
-      extra.assign(3 * static_cast<std::size_t>(n), 0.0);
-      intact.assign(n, 1);
-    }
-  };
-  PairWork pair_work;
-  PairColumns pair_columns;
-  void set_pair_columns();
   std::vector<int> kernels_begin, kernels_end;    // per owned atom
 
   // reference neighbours of each owned atom for the hourglass control: |X_ij| < support, solid,
@@ -266,12 +236,6 @@ class PairCSPMSolid : public LAMMPS_NS::Pair {
   template <int DIM, bool SECOND_ORDER> void pass_gradients(const double *density, bool advance);
   void prepare_stress();
   template <int DIM> void pass_forces(bool advance);
-  // pass 2 per owned atom: the terms of its intact pairs over its run of the kernel cache, in a
-  // loop that vectorises (pair_work), then the bonds and the sum in pass_forces
-  template <int DIM, bool SECOND_ORDER, bool DIFFERENCE, bool ARTSTRESS>
-  void intact_pair_terms(int i, int first, int last);
-  using PairTerms = void (PairCSPMSolid::*)(int, int, int);
-  template <int DIM> PairTerms pair_terms_for() const;
   void update_displacements();
   void update_hourglass_cache();
   void build_hourglass_entries(int i, int first);
