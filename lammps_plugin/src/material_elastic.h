@@ -124,15 +124,23 @@ inline void artificial_stress(const double sigma[6], double rho, double eps_r, b
     return;
   }
   if (dimension == 2) {
-    double theta, l1, l2;
-    sym2_eigen(sigma[XX], sigma[YY], sigma[XY], theta, l1, l2);
+    // R = r1 e1 e1^T + r2 e2 e2^T with e1 = (cos theta, sin theta), written with the double
+    // angle, cos 2theta = (s_xx - s_yy)/(2 radius), sin 2theta = s_xy/radius: no atan2, cos or
+    // sin (the same tensor as the angle form to round-off; radius = 0 is the isotropic case,
+    // theta = 0)
+    double l1, l2;
+    sym2_eigenvalues(sigma[XX], sigma[YY], sigma[XY], l1, l2);
     const double r1 = l1 > 0.0 ? scale * l1 : 0.0;
     const double r2 = l2 > 0.0 ? scale * l2 : 0.0;
     if (r1 == 0.0 && r2 == 0.0) return;
-    const double c = std::cos(theta), s = std::sin(theta);
-    R[XX] = r1 * c * c + r2 * s * s;
-    R[YY] = r1 * s * s + r2 * c * c;
-    R[XY] = (r1 - r2) * s * c;
+    const double half_gap = 0.5 * (sigma[XX] - sigma[YY]);
+    const double radius = std::sqrt(half_gap * half_gap + sigma[XY] * sigma[XY]);    // as l1 - mean
+    const double cos2 = radius > 0.0 ? half_gap / radius : 1.0;
+    const double sin2 = radius > 0.0 ? sigma[XY] / radius : 0.0;
+    const double mean = 0.5 * (r1 + r2), half_difference = 0.5 * (r1 - r2);
+    R[XX] = mean + half_difference * cos2;
+    R[YY] = mean - half_difference * cos2;
+    R[XY] = half_difference * sin2;
     return;
   }
   double lambda[3], q[3][3], r[3];
