@@ -14,11 +14,12 @@
 //         ln2/2 after the same split; exp t by its Taylor series to t^13/13! (the first omitted
 //         term is below 5e-18), then times 2^k built from the exponent bits.
 //
-// Accuracy: ln f to about 2 ulp; the relative error of f^n is then about (2 + |n ln f|) ulp,
-// i.e. a few ulp where f^n matters (f near 1) and at most ~1e-14 where f^n is below 1e-40.
+// Accuracy: ln f and exp y to 2 ulp; the relative error of f^n is within (3 + 2|n ln f|) ulp
+// (the unit test's bound): a few ulp where f^n matters (measured 4.3 ulp at n = 2.55 for f in
+// [0.2, 2.5]), growing to ~4e-14 only where f^n is below 1e-40.
 // Range: f >= DBL_MIN (2.2e-308), smaller f (0, subnormals) give 0; results below e^-708
 // (3.3e-308) saturate at that value and results above e^709 (8.2e307) at that one. n > 0.
-// Header-only, no LAMMPS dependency; unit-tested against std::pow (tests/cpp/test_maths.cpp).
+// Header-only, no LAMMPS dependency; unit-tested against std::pow (tests/cpp/test_vector_power.cpp).
 
 #ifndef ICECSPM_VECTOR_POWER_H
 #define ICECSPM_VECTOR_POWER_H
