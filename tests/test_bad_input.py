@@ -3,6 +3,7 @@
 ERROR that names the argument and the accepted range (issue: "Bad input")."""
 
 import re
+import struct
 
 import pytest
 
@@ -206,5 +207,49 @@ def test_floating_fixes_run():
         weight = lmp.extract_fix("float", 0, 1, 2)
         assert weight == pytest.approx(lmp.get_natoms() * 0.0917 * 9.81, rel=1e-12)
         assert buoyancy > 0.0
+    finally:
+        lmp.close()
+
+
+def _restart_with_header(tmp_path, tag=None, version=None):
+    """A restart file of the good deck, its pair settings tag or version overwritten."""
+    path = tmp_path / "pair.restart"
+    lmp = env.new_lammps()
+    try:
+        lmp.commands_string(BLOCK_2D.format(dimension=2, atom_style="sph", lattice="sq",
+                                            set_rho="set type 1 sph/rho 917"))
+        for line in (PAIR, COEFF, FIX, "timestep 5e-7", "run 1", f"write_restart {path}"):
+            lmp.command(line)
+    finally:
+        lmp.close()
+    data = bytearray(path.read_bytes())
+    marker = struct.pack("<i", 0x43535053)
+    assert data.count(marker) == 1
+    at = data.index(marker)
+    if tag is not None:
+        data[at:at + 4] = struct.pack("<i", tag)
+    if version is not None:
+        data[at + 4:at + 8] = struct.pack("<i", version)
+    path.write_bytes(bytes(data))
+    return path
+
+
+@pytest.mark.parametrize("tag, version, pattern", [
+    (None, None, None),
+    (0, None, r"restart file has no cspm/solid settings tag .* rerun the input deck"),
+    (None, 99, r"restart settings of format version 99 \(13 integers, 16 reals\); this build "
+               r"reads version 1"),
+])
+def test_restart_settings_tag(tmp_path, tag, version, pattern):
+    path = _restart_with_header(tmp_path, tag, version)
+    lmp = env.new_lammps()
+    try:
+        if pattern is None:
+            lmp.command(f"read_restart {path}")
+            lmp.commands_string(f"{FIX}\ntimestep 5e-7\nrun 1")
+            return
+        with pytest.raises(Exception) as info:
+            lmp.command(f"read_restart {path}")
+        assert re.search(pattern, str(info.value)), str(info.value)
     finally:
         lmp.close()

@@ -38,6 +38,11 @@ constexpr double kMaxHourglassCoeff = 1.0;    // above it the penalty would need
 constexpr int kArgSmoothingLength = 0;    // index of h among the pair_style arguments
 constexpr int kRestartInts = 13;
 constexpr int kRestartReals = 16;
+// The pair's restart section starts with this tag, then its version and the counts of the
+// settings that follow: a restart written by a build whose settings differ is refused with an
+// error instead of being read as garbage (restarts from before the tag, 2026-12-15, too).
+constexpr int kRestartTag = 0x43535053;    // "CSPS"
+constexpr int kRestartVersion = 1;
 }    // namespace
 
 PairCSPMSolid::PairCSPMSolid(LAMMPS *lmp) : Pair(lmp)
@@ -1630,12 +1635,27 @@ void PairCSPMSolid::write_restart_settings(FILE *fp)
                                        drucker_prager.compressive_strength, contact_scale,
                                        stretch_given, contact_friction, contact_damping,
                                        hourglass_coeff};
+  const int header[4] = {kRestartTag, kRestartVersion, kRestartInts, kRestartReals};
+  fwrite(header, sizeof(int), 4, fp);
   fwrite(ints, sizeof(int), kRestartInts, fp);
   fwrite(reals, sizeof(double), kRestartReals, fp);
 }
 
 void PairCSPMSolid::read_restart_settings(FILE *fp)
 {
+  int header[4] = {0, 0, 0, 0};
+  if (comm->me == 0) utils::sfread(FLERR, header, sizeof(int), 4, fp, nullptr, error);
+  MPI_Bcast(header, 4, MPI_INT, 0, world);
+  if (header[0] != kRestartTag)
+    error->all(FLERR, "{}: the restart file has no cspm/solid settings tag (written before "
+               "2026-12-15 or by another pair style); this build reads only restarts of "
+               "format version {}: rerun the input deck from its start", kStyle,
+               kRestartVersion);
+  if (header[1] != kRestartVersion || header[2] != kRestartInts || header[3] != kRestartReals)
+    error->all(FLERR, "{}: restart settings of format version {} ({} integers, {} reals); "
+               "this build reads version {} ({}, {}): rerun the input deck from its start",
+               kStyle, header[1], header[2], header[3], kRestartVersion, kRestartInts,
+               kRestartReals);
   int ints[kRestartInts];
   double reals[kRestartReals];
   if (comm->me == 0) {
