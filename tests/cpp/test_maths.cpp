@@ -7,6 +7,7 @@
 // References: shared/spec/physics.md §1, §2.3, §2.5, §3.2, §3.3, §3.5, §3.8, §9.3, §9.7 and
 // shared/spec/validation.md row A. Every reference value is computed here from its formula.
 
+#include "check.h"
 #include "cspm_correction.h"
 #include "kernel_quintic.h"
 #include "material_elastic.h"
@@ -22,32 +23,12 @@
 #include <vector>
 
 using namespace icecspm;
+using icecspm_test::check_summary;
 
 // ------------------------------------------------------------------------------------------
 // tiny check machinery
 
-static int g_passed = 0;
-static int g_failed = 0;
-
-__attribute__((format(printf, 5, 6))) static bool check_impl(bool ok, const char *expr,
-                                                             const char *file, int line,
-                                                             const char *fmt, ...)
-{
-  if (ok) {
-    ++g_passed;
-    return true;
-  }
-  ++g_failed;
-  std::printf("FAIL %s:%d: %s\n      ", file, line, expr);
-  va_list ap;
-  va_start(ap, fmt);
-  std::vprintf(fmt, ap);
-  va_end(ap);
-  std::printf("\n");
-  return false;
-}
-
-#define CHECK(cond, ...) check_impl(static_cast<bool>(cond), #cond, __FILE__, __LINE__, __VA_ARGS__)
+// CHECK and check_summary: tests/cpp/check.h
 
 static double rel_err(double got, double expected)
 {
@@ -1266,6 +1247,5 @@ int main()
   test_inverse_and_eigen();
   test_material();
   test_artificial_stress();
-  std::printf("%d passed, %d failed\n", g_passed, g_failed);
-  return g_failed == 0 ? 0 : 1;
+  return check_summary();
 }

@@ -5,6 +5,7 @@
 //   g++ -std=c++17 -O2 -Wall -Wextra -I lammps_plugin/src tests/cpp/test_vector_power.cpp -o t && ./t
 // The last line of the output is "N passed, N failed"; the exit code is non-zero on failure.
 
+#include "check.h"
 #include "vector_power.h"
 
 #include <cmath>
@@ -14,29 +15,9 @@
 #include <vector>
 
 using namespace icecspm;
+using icecspm_test::check_summary;
 
-static int g_passed = 0;
-static int g_failed = 0;
-
-__attribute__((format(printf, 5, 6))) static bool check_impl(bool ok, const char *expr,
-                                                             const char *file, int line,
-                                                             const char *fmt, ...)
-{
-  if (ok) {
-    ++g_passed;
-    return true;
-  }
-  ++g_failed;
-  std::printf("FAIL %s:%d: %s\n      ", file, line, expr);
-  va_list ap;
-  va_start(ap, fmt);
-  std::vprintf(fmt, ap);
-  va_end(ap);
-  std::printf("\n");
-  return false;
-}
-
-#define CHECK(cond, ...) check_impl(static_cast<bool>(cond), #cond, __FILE__, __LINE__, __VA_ARGS__)
+// CHECK and check_summary: tests/cpp/check.h
 
 static const double kUlp = std::ldexp(1.0, -52);
 
@@ -148,6 +129,5 @@ int main()
   test_exp();
   test_power();
   test_run();
-  std::printf("%d passed, %d failed\n", g_passed, g_failed);
-  return g_failed == 0 ? 0 : 1;
+  return check_summary();
 }
