@@ -114,64 +114,150 @@ inline bool solve_first_rows(const double M[kMaxQuadraticTerms][kMaxQuadraticTer
   return solve_rows(M, unit, n, nrhs, tol, X);
 }
 
-// Accumulates the moment matrix of one atom and turns it into gradient rows R (d x nterms,
-// row-major into rows[]); returns 2 for the quadratic fit, 1 for the linear fallback, 0 if none.
+// The moment matrix M_i = sum_j w_ij q(p_ij) q(p_ij)^T has entries that are monomials of p of
+// degree 2, 3 and 4, many of them repeated (x^2 y^2 = q_xx q_yy = q_xy q_xy): it is kept as the
+// sums of its distinct monomials, degree by degree, quadratic_moment_count(d) values (12 in
+// 2D, 31 in 3D, against 15 and 45 matrix entries).
+inline constexpr int quadratic_moment_count(int dimension)
+{
+  return dimension == 2 ? 12 : 31;
+}
+
+// Which monomial each entry q_a q_b of M is, and one product q_a q_b that forms each monomial.
+// The degree-3 monomials (one linear and one quadratic factor) come in one contiguous block
+// [kOddBegin, kOddEnd): they are odd in p.
+template <int DIM>
+struct QuadraticMonomials {
+  static constexpr int kTerms = DIM == 2 ? 5 : 9;
+  static constexpr int kCount = quadratic_moment_count(DIM);
+  static constexpr int kOddBegin = DIM == 2 ? 3 : 6;
+  static constexpr int kOddEnd = DIM == 2 ? 7 : 16;
+  int entry[kTerms][kTerms] = {};
+  int factor_a[kCount] = {};
+  int factor_b[kCount] = {};
+  int found_per_degree[5] = {};    // distinct monomials of degree 2, 3, 4 (checked below)
+  constexpr QuadraticMonomials()
+  {
+    // exponents of x, y, z in each term of q (quadratic_basis order)
+    int exponent[kTerms][3] = {};
+    for (int a = 0; a < DIM; a++) exponent[a][a] = 1;
+    if (DIM == 2) {
+      exponent[2][0] = 2;
+      exponent[3][0] = exponent[3][1] = 1;
+      exponent[4][1] = 2;
+    } else {
+      exponent[3][0] = exponent[4][1] = exponent[5][2] = 2;
+      exponent[6][0] = exponent[6][1] = 1;
+      exponent[7][0] = exponent[7][2] = 1;
+      exponent[8][1] = exponent[8][2] = 1;
+    }
+    int known[kCount][3] = {};
+    int count = 0;
+    for (int degree = 2; degree <= 4; degree++)
+      for (int a = 0; a < kTerms; a++)
+        for (int b = a; b < kTerms; b++) {
+          int e[3] = {exponent[a][0] + exponent[b][0], exponent[a][1] + exponent[b][1],
+                      exponent[a][2] + exponent[b][2]};
+          if (e[0] + e[1] + e[2] != degree) continue;
+          int found = -1;
+          for (int k = 0; k < count; k++)
+            if (known[k][0] == e[0] && known[k][1] == e[1] && known[k][2] == e[2]) found = k;
+          if (found < 0) {
+            found = count++;
+            for (int c = 0; c < 3; c++) known[found][c] = e[c];
+            factor_a[found] = a;
+            factor_b[found] = b;
+            found_per_degree[degree]++;
+          }
+          entry[a][b] = entry[b][a] = found;
+        }
+  }
+};
+
+static_assert(QuadraticMonomials<2>().found_per_degree[2] == 3 && QuadraticMonomials<2>().found_per_degree[3] == 4 &&
+                  QuadraticMonomials<2>().found_per_degree[4] == 5,
+              "2D moments: 3 + 4 + 5 monomials");
+static_assert(QuadraticMonomials<3>().found_per_degree[2] == 6 && QuadraticMonomials<3>().found_per_degree[3] == 10 &&
+                  QuadraticMonomials<3>().found_per_degree[4] == 15,
+              "3D moments: 6 + 10 + 15 monomials");
+
+// Adds one pair to the moments of both of its atoms: M_i += weight_i q(p) q(p)^T and, if
+// moments_j is not null, M_j += weight_j q(-p) q(-p)^T, p = (x_j - x_i)/h. The monomials are
+// formed once; for j the odd (degree-3) ones change sign. Constant trip counts over contiguous
+// runs: the loops unroll and vectorise.
+template <int DIM>
+inline void add_pair_moments(const double p[3], double weight_i, double weight_j, double *moments_i,
+                             double *moments_j)
+{
+  using Monomials = QuadraticMonomials<DIM>;
+  static constexpr Monomials monomials;
+  double q[kMaxQuadraticTerms];
+  quadratic_basis(p, DIM, q);
+  double m[Monomials::kCount];
+  // fully unrolled, so the factors are fixed registers (a vectorised loop would gather them)
+#pragma GCC unroll 32
+  for (int k = 0; k < Monomials::kCount; k++) m[k] = q[monomials.factor_a[k]] * q[monomials.factor_b[k]];
+  for (int k = 0; k < Monomials::kCount; k++) moments_i[k] += weight_i * m[k];
+  if (!moments_j) return;
+  for (int k = 0; k < Monomials::kOddBegin; k++) moments_j[k] += weight_j * m[k];
+  for (int k = Monomials::kOddBegin; k < Monomials::kOddEnd; k++) moments_j[k] -= weight_j * m[k];
+  for (int k = Monomials::kOddEnd; k < Monomials::kCount; k++) moments_j[k] += weight_j * m[k];
+}
+
+// Gradient rows R (d x nterms, row-major into rows[]) from the packed moments of one atom;
+// returns 2 for the quadratic fit, 1 for the linear fallback (the leading d x d block: linear
+// terms come first in q), 0 if neither is regular.
+template <int DIM>
+inline int rows_from_moments(const double *moments, double *out)
+{
+  constexpr int n = DIM == 2 ? 5 : 9;
+  static constexpr QuadraticMonomials<DIM> monomials;
+  double M[kMaxQuadraticTerms][kMaxQuadraticTerms];
+  for (int a = 0; a < n; a++)
+    for (int b = 0; b < n; b++) M[a][b] = moments[monomials.entry[a][b]];
+  double unit[3][kMaxQuadraticTerms] = {};
+  for (int c = 0; c < DIM; c++) unit[c][c] = 1.0;
+  double X[3][kMaxQuadraticTerms];
+  for (int c = 0; c < DIM * n; c++) out[c] = 0.0;
+  constexpr double tol = 1.0e-8;
+  // solve_first_rows, unrolled
+  if (gauss_jordan_rows<3, n, DIM>(M, unit, n, DIM, tol, X)) {
+    for (int c = 0; c < DIM; c++)
+      for (int a = 0; a < n; a++) out[c * n + a] = X[c][a];
+    return 2;
+  }
+  if (gauss_jordan_rows<3, DIM, DIM>(M, unit, DIM, DIM, tol, X)) {
+    for (int c = 0; c < DIM; c++)
+      for (int a = 0; a < DIM; a++) out[c * n + a] = X[c][a];
+    return 1;
+  }
+  return 0;
+}
+
+// The moments of one atom accumulated pair by pair (add_pair_moments from one side), turned
+// into gradient rows by rows_from_moments.
 class QuadraticFit {
  public:
-  explicit QuadraticFit(int dimension) : dim_(dimension), n_(quadratic_terms(dimension))
+  explicit QuadraticFit(int dimension) : dim_(dimension)
   {
-    for (int a = 0; a < kMaxQuadraticTerms; a++)
-      for (int b = 0; b < kMaxQuadraticTerms; b++) M_[a][b] = 0.0;
+    for (int k = 0; k < quadratic_moment_count(3); k++) moments_[k] = 0.0;
   }
 
   void add(const double p[3], double weight)
   {
-    double q[kMaxQuadraticTerms];
-    quadratic_basis(p, dim_, q);
-    for (int a = 0; a < n_; a++)
-      for (int b = a; b < n_; b++) M_[a][b] += weight * q[a] * q[b];
+    if (dim_ == 2) add_pair_moments<2>(p, weight, 0.0, moments_, nullptr);
+    else add_pair_moments<3>(p, weight, 0.0, moments_, nullptr);
   }
 
   int rows(double *out) const
   {
-    if (dim_ == 2) return rows_in<2>(out);
-    return rows_in<3>(out);
-  }
-
-  // rows() with the dimension known at compile time
-  template <int DIM>
-  int rows_in(double *out) const
-  {
-    constexpr int n = DIM == 2 ? 5 : 9;
-    double M[kMaxQuadraticTerms][kMaxQuadraticTerms];
-    for (int a = 0; a < n; a++)
-      for (int b = 0; b < n; b++) M[a][b] = a <= b ? M_[a][b] : M_[b][a];
-    double unit[3][kMaxQuadraticTerms] = {};
-    for (int k = 0; k < DIM; k++) unit[k][k] = 1.0;
-    double X[3][kMaxQuadraticTerms];
-    for (int k = 0; k < DIM * n; k++) out[k] = 0.0;
-    constexpr double tol = 1.0e-8;
-    // solve_first_rows, unrolled
-    if (gauss_jordan_rows<3, n, DIM>(M, unit, n, DIM, tol, X)) {
-      for (int k = 0; k < DIM; k++)
-        for (int a = 0; a < n; a++) out[k * n + a] = X[k][a];
-      return 2;
-    }
-    // linear fallback: the leading d x d block (linear terms come first in q)
-    for (int a = 0; a < n; a++)
-      for (int b = 0; b < n; b++) M[a][b] = a <= b ? M_[a][b] : M_[b][a];
-    if (gauss_jordan_rows<3, DIM, DIM>(M, unit, DIM, DIM, tol, X)) {
-      for (int k = 0; k < DIM; k++)
-        for (int a = 0; a < DIM; a++) out[k * n + a] = X[k][a];
-      return 1;
-    }
-    return 0;
+    if (dim_ == 2) return rows_from_moments<2>(moments_, out);
+    return rows_from_moments<3>(moments_, out);
   }
 
  private:
   int dim_;
-  int n_;
-  double M_[kMaxQuadraticTerms][kMaxQuadraticTerms];
+  double moments_[quadratic_moment_count(3)];
 };
 
 // gradient weight vector g = (volume W / h) R q(p), R: d x n rows as produced by QuadraticFit

@@ -648,13 +648,19 @@ void PairCSPMSolid::pass_gradients(const double *density, bool advance)
     volume[i] = solid[type[i]] ? mass[i] / density[i] : 0.0;
   }
 
+  // the sums of every owned atom, filled pair by pair from both ends (PassSumLayout)
   const int nlocal = atom->nlocal;
+  using Layout = PassSumLayout<DIM, SECOND_ORDER>;
+  constexpr int stride = Layout::kStride;
+  pass_sums.assign(static_cast<std::size_t>(nlocal) * stride, 0.0);
+  double *const sums = pass_sums.data();
+
   kernels_begin.assign(nlocal, 0);
   kernels_end.assign(nlocal, 0);
   std::size_t slots = 0;
   for (int ii = 0; ii < inum; ii++) slots += numneigh[ilist[ii]];
   neighbour_kernels.grow(slots);
-  if (SECOND_ORDER) neighbour_kernels.grow_gradient_weights(slots, DIM);
+  if (SECOND_ORDER) neighbour_kernels.grow_gradient_weights(slots, 2 * DIM);
   double *const cached_g = SECOND_ORDER ? neighbour_kernels.gradient_weight.data() : nullptr;
   int *const cached_j = neighbour_kernels.j.data();
   int *const cached_slot = neighbour_kernels.slot.data();
@@ -673,19 +679,17 @@ void PairCSPMSolid::pass_gradients(const double *density, bool advance)
       if (quadratic_hourglass) fit_hourglass_map<DIM, DIM == 2 ? 5 : 9>(i);
       else fit_hourglass_map<DIM, DIM>(i);
     }
-    double A[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
-    double B[3][3] = {{0.0}};
-    double xs[3] = {0.0, 0.0, 0.0};
     const double rho_i = density[i];
     const double *xi = x0 + 3 * i;
     const double *vi = vest0 + 3 * i;
     const int *jlist = firstneigh[i];
     const int jnum = numneigh[i];
     const char *bonded = bond_slots(i);
-    QuadraticFit fit(DIM);
-    // the solid neighbours inside the support, then the kernel over all of them at once
+    // each pair once: owned neighbours of higher index (the pair's other visit is skipped) and
+    // ghosts (whose owner visits the pair from its side)
     for (int jj = 0; jj < jnum; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
+      if (j < nlocal && j < i) continue;
       if (!solid[type[j]]) continue;
       const double *xj = x0 + 3 * j;
       double rsq = (xi[0] - xj[0]) * (xi[0] - xj[0]) + (xi[1] - xj[1]) * (xi[1] - xj[1]);
@@ -699,9 +703,14 @@ void PairCSPMSolid::pass_gradients(const double *density, bool advance)
     const int first = kernels_begin[i];
     kern.values_and_gradient_factors(cached - first, cached_r + first, cached_w + first,
                                      cached_dw_over_r + first);
+    // i's part in registers (the stores into the sums of j could otherwise alias them), added
+    // to the sums of i (which hold the pairs of i visited from lower-index atoms) at the end
+    double own[stride];
+    for (int k = 0; k < stride; k++) own[k] = 0.0;
     for (int e = first; e < cached; e++) {
       if (bonded && !bonded[cached_slot[e]]) continue;
       const int j = cached_j[e];
+      double *sums_j = j < nlocal ? sums + static_cast<std::size_t>(j) * stride : nullptr;
       const double *xj = x0 + 3 * j;
       double d[3] = {xi[0] - xj[0], xi[1] - xj[1], 0.0};
       if (DIM == 3) d[2] = xi[2] - xj[2];
@@ -712,64 +721,126 @@ void PairCSPMSolid::pass_gradients(const double *density, bool advance)
       if (DIM == 3) dv[2] = vj[2] - vi[2];
       if (SECOND_ORDER) {
         const double p[3] = {-d[0] * inv_h, -d[1] * inv_h, -d[2] * inv_h};
-        fit.add(p, volume[j] * w);
+        add_pair_moments<DIM>(p, volume[j] * w, volume[i] * w, own + Layout::kMoments,
+                              sums_j ? sums_j + Layout::kMoments : nullptr);
       } else {
-        const double vfac = volume[j] * dw_over_r;    // V_j W'/r ; grad_i W_ij = (W'/r) d
-        correction_add<DIM>(A, vfac, d);
+        // A_i, B_i from V_j W'/r x_ij (x) x_ij and V_j W'/r v_ji (x) x_ij; both products are
+        // even in the pair (x_ji = -x_ij, v_ij = -v_ji): for j the same with V_i
+        const double vfac_i = volume[j] * dw_over_r;    // grad_i W_ij = (W'/r) x_ij
+        correction_add<DIM>(own + Layout::kA, vfac_i, d);
+        double *B_i = own + Layout::kB;
         for (int a = 0; a < DIM; a++)
-          for (int b = 0; b < DIM; b++) B[a][b] += vfac * dv[a] * d[b];
+          for (int b = 0; b < DIM; b++) B_i[DIM * a + b] += vfac_i * dv[a] * d[b];
+        if (sums_j) {
+          const double vfac_j = volume[i] * dw_over_r;
+          correction_add<DIM>(sums_j + Layout::kA, vfac_j, d);
+          double *B_j = sums_j + Layout::kB;
+          for (int a = 0; a < DIM; a++)
+            for (int b = 0; b < DIM; b++) B_j[DIM * a + b] += vfac_j * dv[a] * d[b];
+        }
       }
       if (with_xsph) {
-        const double xw = 2.0 * mass[j] / (rho_i + density[j]) * w;
-        for (int a = 0; a < DIM; a++) xs[a] += xw * dv[a];
+        const double wbar = 2.0 * w / (rho_i + density[j]);
+        constexpr int off = Layout::kXsph;
+        for (int a = 0; a < DIM; a++) own[off + a] += mass[j] * wbar * dv[a];
+        if (sums_j)
+          for (int a = 0; a < DIM; a++) sums_j[off + a] -= mass[i] * wbar * dv[a];
       }
     }
     kernels_end[i] = cached;
-    double *ainv = correction_inverse[i];
-    double L[3][3] = {{0.0}};
-    if (SECOND_ORDER) {
-      // second pass over the cached neighbours with the fitted gradient rows
-      set_identity(ainv);
-      double *rows = quadratic_rows[i];
-      fit.rows_in<DIM>(rows);
+    double *sums_i = sums + static_cast<std::size_t>(i) * stride;
+    for (int k = 0; k < stride; k++) sums_i[k] += own[k];
+  }
+  neighbour_kernels.count = cached;
+
+  if (SECOND_ORDER) {
+    // the rows of every owned atom from its complete moments, then the weights of both ends of
+    // each pair: g_ij = (V_j W/h) R_i q(p_ij), g_ji = (V_i W/h) R_j q(p_ji), and L from them
+    for (int ii = 0; ii < inum; ii++) {
+      const int i = ilist[ii];
+      if (!solid[type[i]]) continue;
+      set_identity(correction_inverse[i]);
+      rows_from_moments<DIM>(sums + static_cast<std::size_t>(i) * stride + Layout::kMoments,
+                             quadratic_rows[i]);
+    }
+    constexpr int n = DIM == 2 ? 5 : 9;
+    for (int ii = 0; ii < inum; ii++) {
+      const int i = ilist[ii];
+      if (!solid[type[i]]) continue;
+      const double *xi = x0 + 3 * i;
+      const double *vi = vest0 + 3 * i;
+      const char *bonded = bond_slots(i);
+      const double *rows_i = quadratic_rows[i];
+      double L_i[DIM * DIM] = {};    // in registers, as in the first loop
       for (int e = kernels_begin[i]; e < kernels_end[i]; e++) {
-        const int j = cached_j[e];
         if (bonded && !bonded[cached_slot[e]]) continue;
+        const int j = cached_j[e];
         const double *xj = x0 + 3 * j;
         const double *vj = vest0 + 3 * j;
         const double p[3] = {(xj[0] - xi[0]) * inv_h, (xj[1] - xi[1]) * inv_h,
                              DIM == 3 ? (xj[2] - xi[2]) * inv_h : 0.0};
-        double g[3];
-        quadratic_weight(rows, DIM, p, volume[j] * cached_w[e] * inv_h, g);
-        for (int a = 0; a < DIM; a++) cached_g[DIM * e + a] = g[a];
+        double q[kMaxQuadraticTerms];
+        quadratic_basis(p, DIM, q);
         double dv[3] = {vj[0] - vi[0], vj[1] - vi[1], 0.0};
         if (DIM == 3) dv[2] = vj[2] - vi[2];
+        const double w_over_h = cached_w[e] * inv_h;
+        double *g = cached_g + 2 * DIM * e;
+        for (int a = 0; a < DIM; a++) {
+          double sum = 0.0;
+          for (int t = 0; t < n; t++) sum += rows_i[a * n + t] * q[t];
+          g[a] = volume[j] * w_over_h * sum;
+        }
         for (int a = 0; a < DIM; a++)
-          for (int b = 0; b < DIM; b++) L[a][b] += dv[a] * g[b];
+          for (int b = 0; b < DIM; b++) L_i[DIM * a + b] += dv[a] * g[b];
+        if (j >= nlocal) continue;    // g_ji of a ghost: in pass 2, from the exchanged rows
+        // q(p_ji) = q(-p_ij): the linear terms change sign
+        const double *rows_j = quadratic_rows[j];
+        double *L_j = sums + static_cast<std::size_t>(j) * stride + Layout::kL;
+        for (int a = 0; a < DIM; a++) {
+          double sum = 0.0;
+          for (int t = 0; t < n; t++) sum += rows_j[a * n + t] * (t < DIM ? -q[t] : q[t]);
+          g[DIM + a] = volume[i] * w_over_h * sum;
+        }
+        for (int a = 0; a < DIM; a++)
+          for (int b = 0; b < DIM; b++) L_j[DIM * a + b] -= dv[a] * g[DIM + b];
       }
+      double *sums_L_i = sums + static_cast<std::size_t>(i) * stride + Layout::kL;
+      for (int k = 0; k < DIM * DIM; k++) sums_L_i[k] += L_i[k];
+    }
+  }
+
+  for (int ii = 0; ii < inum; ii++) {
+    const int i = ilist[ii];
+    const int itype = type[i];
+    if (!solid[itype]) continue;
+    const double *sums_i = sums + static_cast<std::size_t>(i) * stride;
+    double L[3][3] = {{0.0}};
+    if (SECOND_ORDER) {
+      for (int a = 0; a < DIM; a++)
+        for (int b = 0; b < DIM; b++) L[a][b] = sums_i[Layout::kL + DIM * a + b];
     } else {
+      double *ainv = correction_inverse[i];
       if (correction == Correction::CSPM) {
-        if (DIM == 2) correction_inverse_2d(A, eig_floor, ainv);
-        else correction_inverse_3d(A, eig_floor, ainv);
+        if (DIM == 2) correction_inverse_2d(sums_i + Layout::kA, eig_floor, ainv);
+        else correction_inverse_3d(sums_i + Layout::kA, eig_floor, ainv);
       } else {
         set_identity(ainv);
       }
       double M[3][3];
       sym_to_matrix(ainv, M);
+      const double *B = sums_i + Layout::kB;
       for (int a = 0; a < DIM; a++)
         for (int b = 0; b < DIM; b++) {
           double sum = 0.0;
-          for (int c = 0; c < DIM; c++) sum += B[a][c] * M[c][b];
+          for (int c = 0; c < DIM; c++) sum += B[DIM * a + c] * M[c][b];
           L[a][b] = sum;
         }
     }
     drho[i] = -rho[i] * (L[0][0] + L[1][1] + L[2][2]);
     materials[itype].deviatoric_stress_rate(L, stress[i], stress_rate[i]);
-    xsph[i][0] = xsph_eps * xs[0];
-    xsph[i][1] = xsph_eps * xs[1];
-    xsph[i][2] = xsph_eps * xs[2];
+    const double *xs = sums_i + Layout::kXsph;
+    for (int a = 0; a < 3; a++) xsph[i][a] = a < DIM ? xsph_eps * xs[a] : 0.0;
   }
-  neighbour_kernels.count = cached;
 
   if (!advance) return;
   const double dt = update->dt;
@@ -865,7 +936,9 @@ void PairCSPMSolid::fill_artstress_powers()
    pass 2: forces
 ------------------------------------------------------------------------------------------------ */
 
-// DIM = 2: the z components of positions, velocities and forces are not touched
+// DIM = 2: the z components of positions, velocities and forces are not touched. Each cached
+// pair once (pass_gradients): the force on i and, if j is owned, the force on j; a ghost's own
+// side of the pair is evaluated by its owner.
 template <int DIM>
 void PairCSPMSolid::pass_forces(bool advance)
 {
@@ -875,6 +948,7 @@ void PairCSPMSolid::pass_forces(bool advance)
   double **f = atom->f;
   const int *const type = atom->type;
   const double *const rho = atom->rho;
+  const int nlocal = atom->nlocal;
   const double h = kernel.smoothing_length();
   const double eta_sq = 0.01 * h * h;
   const bool viscous = (visc_alpha > 0.0 || visc_beta > 0.0);
@@ -908,8 +982,10 @@ void PairCSPMSolid::pass_forces(bool advance)
   const double *const inv_rho = inverse_density;
   double **const sc = stress_correction;
   double **const ainv = correction_inverse;
+  // the largest -phi_ij of each owned atom's viscous pairs, for its stable time step
+  phi_max_of.assign(nlocal, 0.0);
+  double *const phi_max = phi_max_of.data();
 
-  dt_stable_local = 1.0e300;
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
     const int itype = type[i];
@@ -924,9 +1000,10 @@ void PairCSPMSolid::pass_forces(bool advance)
     const double *vi = vest0 + 3 * i;
     const double rho_i = rho[i];
     const double inv_rho_i = inv_rho[i];
+    const double mi = mass[i];
+    // force on i: mi * acc + contact (acc per unit mass of i)
     double acc[3] = {0.0, 0.0, 0.0};
     double contact[3] = {0.0, 0.0, 0.0};
-    double phi_max = 0.0;
     char *bonded = damage_on ? bond_flag.data() + bond_offset[i] : nullptr;
     const double *r0 = damage_on ? bond_length.data() + bond_offset[i] : nullptr;
     const bool i_broken = damage_on && damage[i] >= broken_damage;
@@ -934,6 +1011,7 @@ void PairCSPMSolid::pass_forces(bool advance)
     const int last = kernels_end[i];
     for (int e = kernels_begin[i]; e < last; e++) {
       const int j = cached_j[e];
+      const bool j_owned = j < nlocal;
       const int jtype = type[j];
       const double *xj = x0 + 3 * j;
       const double *vj = vest0 + 3 * j;
@@ -943,11 +1021,13 @@ void PairCSPMSolid::pass_forces(bool advance)
       const double grad[3] = {fac * d[0], fac * d[1], fac * d[2]};
       double dvdx = (vi[0] - vj[0]) * d[0] + (vi[1] - vj[1]) * d[1];
       if (DIM == 3) dvdx += (vi[2] - vj[2]) * d[2];
+      // this pair's part of acc: its force is mi * pair_acc on i and -mi * pair_acc on j
+      double pair_acc[3] = {0.0, 0.0, 0.0};
 
       if (bonded) {
         // a bond breaks for good once either end is fully damaged or it is stretched beyond
-        // the tensile failure strain (symmetric in i and j, so both owners decide alike
-        // without communication)
+        // the tensile failure strain (symmetric in i and j, so the owners of a ghost pair
+        // decide alike without communication); for an owned pair both slots at once
         const int jj = cached_slot[e];
         const double r = cached_r[e];
         bool intact = bonded[jj] != 0;
@@ -959,16 +1039,17 @@ void PairCSPMSolid::pass_forces(bool advance)
           intact = false;
           if (hourglass_rebuild) hourglass_rebuild[i] = 1;    // its reference pairs and M_i change
           fix->remove_partner(i, tag[j]);
+          if (j_owned) break_owned_slot(j, i);
         }
         if (!intact) {
           // broken or never bonded: repulsive contact only (push, never pull), plus viscosity
           // while in contact
           if (r < contact_range) {
+            double pair_contact[3] = {0.0, 0.0, 0.0};
             const double stiffness = contact_scale * contact_area * 0.5 *
                 (mat_i.youngs_modulus + materials[jtype].youngs_modulus);
             const double inv_r = 1.0 / r;
-            const double reduced_mass =
-                with_reduced_mass ? mass[i] * mass[j] / (mass[i] + mass[j]) : 0.0;
+            const double reduced_mass = with_reduced_mass ? mi * mass[j] / (mi + mass[j]) : 0.0;
             // spring + normal dashpot at the damping ratio zeta of the pair's reduced mass,
             // never pulling: an inelastic contact that does not bounce
             double normal_force = stiffness * (contact_range - r);
@@ -976,7 +1057,7 @@ void PairCSPMSolid::pass_forces(bool advance)
               const double dashpot = 2.0 * contact_damping * std::sqrt(stiffness * reduced_mass);
               normal_force = std::fmax(0.0, normal_force - dashpot * dvdx * inv_r);
             }
-            for (int k = 0; k < DIM; k++) contact[k] += normal_force * inv_r * d[k];
+            for (int k = 0; k < DIM; k++) pair_contact[k] = normal_force * inv_r * d[k];
             if (with_friction) {
               // Coulomb friction against the tangential sliding velocity, |F_t| <= mu |F_n|;
               // below the slip limit a viscous stick force that at most halves the pair's
@@ -989,50 +1070,75 @@ void PairCSPMSolid::pass_forces(bool advance)
               if (slip_speed > 0.0) {
                 const double stick = 0.5 * reduced_mass / update->dt * slip_speed;
                 const double tangential = std::fmin(contact_friction * normal_force, stick) / slip_speed;
-                for (int k = 0; k < DIM; k++) contact[k] -= tangential * slip[k];
+                for (int k = 0; k < DIM; k++) pair_contact[k] -= tangential * slip[k];
               }
             }
+            for (int k = 0; k < DIM; k++) contact[k] += pair_contact[k];
+            if (j_owned)
+              for (int k = 0; k < DIM; k++) f[j][k] -= pair_contact[k];
+            // the viscosity damps the contact only: separate bodies approaching each other
+            // inside the kernel support but not yet touching feel nothing
+            if (viscous && dvdx < 0.0) {
+              const double rsq = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+              const double phi = h * dvdx / (rsq + eta_sq);
+              const double c_mean = 0.5 * (mat_i.bulk_sound_speed + materials[jtype].bulk_sound_speed);
+              const double visc = (-visc_alpha * c_mean * phi + visc_beta * phi * phi) / (0.5 * (rho_i + rho[j]));
+              const double mj = mass[j];
+              for (int k = 0; k < DIM; k++) pair_acc[k] = -mj * visc * grad[k];
+              if (-phi > phi_max[i]) phi_max[i] = -phi;
+              if (j_owned && -phi > phi_max[j]) phi_max[j] = -phi;
+            }
           }
-          // the viscosity damps the contact only: separate bodies approaching each other
-          // inside the kernel support but not yet touching feel nothing
-          if (viscous && dvdx < 0.0 && r < contact_range) {
-            const double rsq = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
-            const double phi = h * dvdx / (rsq + eta_sq);
-            const double c_mean = 0.5 * (mat_i.bulk_sound_speed + materials[jtype].bulk_sound_speed);
-            const double visc = (-visc_alpha * c_mean * phi + visc_beta * phi * phi) / (0.5 * (rho_i + rho[j]));
-            const double mj = mass[j];
-            for (int k = 0; k < DIM; k++) acc[k] -= mj * visc * grad[k];
-            if (-phi > phi_max) phi_max = -phi;
-          }
+          for (int k = 0; k < DIM; k++) acc[k] += pair_acc[k];
+          if (j_owned)
+            for (int k = 0; k < DIM; k++) f[j][k] -= mi * pair_acc[k];
           continue;
         }
       }
       const double mj = mass[j];
       const double rho_j = rho[j];
+      // the stress term; the difference forms are not antisymmetric in the pair: their force on
+      // an owned j goes straight to f[j]
       if (corr == Correction::CSPM2) {
-        // g_ij with the rows of i (from pass 1: intact there, as it is here), g_ji with the rows
-        // of j (p_ji = -p_ij)
-        const double p_ji[3] = {d[0] * inv_h, d[1] * inv_h, d[2] * inv_h};
-        double g_ij[3] = {0.0, 0.0, 0.0}, g_ji[3];
-        for (int a = 0; a < DIM; a++) g_ij[a] = cached_g[DIM * e + a];
+        // g_ij with the rows of i, g_ji with the rows of j (both from pass 1 for an owned j; for
+        // a ghost from its exchanged rows, p_ji = -p_ij)
+        const double *g_ij = cached_g + 2 * DIM * e;
+        double g_ghost[3];
+        const double *g_ji = g_ij + DIM;
+        if (!j_owned) {
+          const double p_ji[3] = {d[0] * inv_h, d[1] * inv_h, d[2] * inv_h};
+          quadratic_weight(quadratic_rows[j], DIM, p_ji, volume_of[i] * cached_w[e] * inv_h, g_ghost);
+          g_ji = g_ghost;
+        }
         const double *sigma_j = total_stress[j];
-        double s_g_i[3], s_g_j[3];
+        double gi[3] = {0.0, 0.0, 0.0}, gj[3] = {0.0, 0.0, 0.0};
+        for (int a = 0; a < DIM; a++) {
+          gi[a] = g_ij[a];
+          gj[a] = g_ji[a];
+        }
         if (difference_form) {
-          double dsig[6];
+          // i: (1/rho_i) (sigma_j - sigma_i) g_ij, j: (1/rho_j) (sigma_i - sigma_j) g_ji
+          double dsig[6], s_g_i[3], s_g_j[3];
           for (int k = 0; k < 6; k++) dsig[k] = sigma_j[k] - sigma_i[k];
-          sym_apply(dsig, g_ij, s_g_i);
+          sym_apply(dsig, gi, s_g_i);
           for (int k = 0; k < DIM; k++) acc[k] += inv_rho_i * s_g_i[k];
+          if (j_owned) {
+            sym_apply(dsig, gj, s_g_j);
+            const double vj_own = mj * inv_rho[j];
+            for (int k = 0; k < DIM; k++) f[j][k] -= vj_own * s_g_j[k];
+          }
         } else {
           // (1/m_i) [V_i sigma_i g_ij - V_j sigma_j g_ji]: the adjoint of L_i
-          quadratic_weight(quadratic_rows[j], DIM, p_ji, volume_of[i] * cached_w[e] * inv_h, g_ji);
-          sym_apply(sigma_i, g_ij, s_g_i);
-          sym_apply(sigma_j, g_ji, s_g_j);
-          const double vi_over_mi = volume_of[i] / mass[i];
-          const double vj_over_mi = volume_of[j] / mass[i];
-          for (int k = 0; k < DIM; k++) acc[k] += vi_over_mi * s_g_i[k] - vj_over_mi * s_g_j[k];
+          double s_g_i[3], s_g_j[3];
+          sym_apply(sigma_i, gi, s_g_i);
+          sym_apply(sigma_j, gj, s_g_j);
+          const double vi_over_mi = volume_of[i] / mi;
+          const double vj_over_mi = volume_of[j] / mi;
+          for (int k = 0; k < DIM; k++) pair_acc[k] += vi_over_mi * s_g_i[k] - vj_over_mi * s_g_j[k];
         }
       } else if (difference_form) {
-        // (1/rho_i) V_j (sigma_j - sigma_i) . A_i^{-1} grad_i W_ij
+        // i: (1/rho_i) V_j (sigma_j - sigma_i) . A_i^{-1} grad_i W_ij; j the same with A_j^{-1}
+        // (grad_j W_ji = -grad_i W_ij, sigma_i - sigma_j: the two signs cancel)
         double gi[3];
         if (corr == Correction::CSPM) sym_apply(ainv_i, grad, gi);
         else for (int k = 0; k < 3; k++) gi[k] = grad[k];
@@ -1042,6 +1148,14 @@ void PairCSPMSolid::pass_forces(bool advance)
         sym_apply(dsig, gi, dg);
         const double scale = mj * inv_rho_i * inv_rho[j];
         for (int k = 0; k < DIM; k++) acc[k] += scale * dg[k];
+        if (j_owned) {
+          double gj[3];
+          if (corr == Correction::CSPM) sym_apply(ainv[j], grad, gj);
+          else for (int k = 0; k < 3; k++) gj[k] = grad[k];
+          sym_apply(dsig, gj, dg);
+          const double force_scale = mi * scale;
+          for (int k = 0; k < DIM; k++) f[j][k] += force_scale * dg[k];
+        }
       } else {
         // m_j/(rho_i rho_j) (sigma_i A_i^{-1} + sigma_j A_j^{-1}) grad_i W_ij: the adjoint of the
         // corrected velocity gradient and continuity, so the elastic power balances exactly
@@ -1050,62 +1164,95 @@ void PairCSPMSolid::pass_forces(bool advance)
         for (int a = 0; a < DIM; a++) {
           double row = (sc_i[3 * a] + sc_j[3 * a]) * grad[0] + (sc_i[3 * a + 1] + sc_j[3 * a + 1]) * grad[1];
           if (DIM == 3) row += (sc_i[3 * a + 2] + sc_j[3 * a + 2]) * grad[2];
-          acc[a] += scale * row;
+          pair_acc[a] += scale * row;
         }
       }
 
       // dissipative and stabilising terms act on the pair gradient G_ij; the artificial stress
-      // only where R_i or R_j is nonzero (else (R_i + R_j) f^n adds nothing: no pow)
+      // only where R_i or R_j is nonzero (else (R_i + R_j) f^n adds nothing)
       const bool viscous_pair = viscous && dvdx < 0.0;
       const bool art_pair = with_artstress && (art_nonzero_i || art_nonzero[j]);
-      if (!viscous_pair && !art_pair) continue;
-      double T[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
-      if (viscous_pair) {
-        const double rsq = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
-        const double phi = h * dvdx / (rsq + eta_sq);
-        const double c_mean = 0.5 * (mat_i.bulk_sound_speed + materials[jtype].bulk_sound_speed);
-        const double rho_mean = 0.5 * (rho_i + rho_j);
-        const double visc = (-visc_alpha * c_mean * phi + visc_beta * phi * phi) / rho_mean;
-        T[XX] -= visc;
-        T[YY] -= visc;
-        T[ZZ] -= visc;
-        if (-phi > phi_max) phi_max = -phi;
+      if (viscous_pair || art_pair) {
+        double T[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+        if (viscous_pair) {
+          const double rsq = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+          const double phi = h * dvdx / (rsq + eta_sq);
+          const double c_mean = 0.5 * (mat_i.bulk_sound_speed + materials[jtype].bulk_sound_speed);
+          const double rho_mean = 0.5 * (rho_i + rho_j);
+          const double visc = (-visc_alpha * c_mean * phi + visc_beta * phi * phi) / rho_mean;
+          T[XX] -= visc;
+          T[YY] -= visc;
+          T[ZZ] -= visc;
+          if (-phi > phi_max[i]) phi_max[i] = -phi;
+          if (j_owned && -phi > phi_max[j]) phi_max[j] = -phi;
+        }
+        if (art_pair) {
+          const double *art_j = artificial[j];
+          const double fn = cached_power[e];
+          for (int k = 0; k < 6; k++) T[k] += (art_i[k] + art_j[k]) * fn;
+        }
+        // in 2D T, A^{-1} and the gradient are in-plane: their z parts are not formed
+        double gpair[3] = {0.0, 0.0, 0.0};
+        if (corr == Correction::CSPM) {
+          double gi[3], gj[3];
+          sym_apply_in<DIM>(ainv_i, grad, gi);
+          sym_apply_in<DIM>(ainv[j], grad, gj);
+          for (int k = 0; k < DIM; k++) gpair[k] = 0.5 * (gi[k] + gj[k]);
+        } else {
+          for (int k = 0; k < DIM; k++) gpair[k] = grad[k];
+        }
+        double tg[3];
+        sym_apply_in<DIM>(T, gpair, tg);
+        for (int k = 0; k < DIM; k++) pair_acc[k] += mj * tg[k];
       }
-      if (art_pair) {
-        const double *art_j = artificial[j];
-        const double fn = cached_power[e];
-        for (int k = 0; k < 6; k++) T[k] += (art_i[k] + art_j[k]) * fn;
-      }
-      // in 2D T, A^{-1} and the gradient are in-plane: their z parts are not formed
-      double gpair[3] = {0.0, 0.0, 0.0};
-      if (corr == Correction::CSPM) {
-        double gi[3], gj[3];
-        sym_apply_in<DIM>(ainv_i, grad, gi);
-        sym_apply_in<DIM>(ainv[j], grad, gj);
-        for (int k = 0; k < DIM; k++) gpair[k] = 0.5 * (gi[k] + gj[k]);
-      } else {
-        for (int k = 0; k < DIM; k++) gpair[k] = grad[k];
-      }
-      double tg[3];
-      sym_apply_in<DIM>(T, gpair, tg);
-      for (int k = 0; k < DIM; k++) acc[k] += mj * tg[k];
+      for (int k = 0; k < DIM; k++) acc[k] += pair_acc[k];
+      if (j_owned)
+        for (int k = 0; k < DIM; k++) f[j][k] -= mi * pair_acc[k];
     }
-    const double mi = mass[i];
     for (int k = 0; k < DIM; k++) f[i][k] += mi * acc[k] + contact[k];
-    if (with_hourglass) {
+  }
+
+  // the hourglass penalty on the bonds left after this step's breaks
+  if (with_hourglass) {
+    for (int ii = 0; ii < inum; ii++) {
+      const int i = ilist[ii];
+      if (!solid_type[type[i]]) continue;
+      char *bonded = damage_on ? bond_flag.data() + bond_offset[i] : nullptr;
       if (quadratic_hourglass) add_hourglass_forces<DIM, DIM == 2 ? 5 : 9>(i, bonded, f[i]);
       else add_hourglass_forces<DIM, DIM>(i, bonded, f[i]);
     }
+  }
 
-    // physics.md §3.8: the Courant step C h/(c_p + |v|) and Monaghan's viscous step
-    // h/(c_p + 0.6 (alpha c0 + beta max|phi|)), the smaller of the two
+  // physics.md §3.8: the Courant step C h/(c_p + |v|) and Monaghan's viscous step
+  // h/(c_p + 0.6 (alpha c0 + beta max|phi|)), the smaller of the two
+  dt_stable_local = 1.0e300;
+  for (int ii = 0; ii < inum; ii++) {
+    const int i = ilist[ii];
+    if (!solid_type[type[i]]) continue;
+    const ElasticMaterial &mat_i = materials[type[i]];
     const double speed = std::sqrt(v[i][0] * v[i][0] + v[i][1] * v[i][1] + v[i][2] * v[i][2]);
     const double courant = cfl_number * h / (mat_i.longitudinal_speed + speed);
-    const double viscous = h / (mat_i.longitudinal_speed +
-                                0.6 * (visc_alpha * mat_i.bulk_sound_speed + visc_beta * phi_max));
-    const double dt_i = std::fmin(courant, viscous);
+    const double viscous_step = h / (mat_i.longitudinal_speed +
+                                     0.6 * (visc_alpha * mat_i.bulk_sound_speed + visc_beta * phi_max[i]));
+    const double dt_i = std::fmin(courant, viscous_step);
     if (dt_i < dt_stable_local) dt_stable_local = dt_i;
   }
+}
+
+// The bond of owned atom j to owned atom i broke (decided on the pair's one visit): clear the
+// slot of i in the list of j and i in the partners of j, as j's own visit would have done.
+void PairCSPMSolid::break_owned_slot(int j, int i)
+{
+  const int *jlist = list->firstneigh[j];
+  const int jnum = list->numneigh[j];
+  char *slots = bond_flag.data() + bond_offset[j];
+  for (int jj = 0; jj < jnum; jj++) {
+    if ((jlist[jj] & NEIGHMASK) != i) continue;
+    slots[jj] = 0;
+    break;
+  }
+  if (hourglass_coeff > 0.0) hourglass_stale[j] = 1;
+  fix->remove_partner(j, atom->tag[i]);
 }
 
 /* ---------------------------------------------------------------------------------------------
@@ -1396,32 +1543,49 @@ void PairCSPMSolid::rebuild_bond_flags()
 ------------------------------------------------------------------------------------------------ */
 
 // G[c][b] = d sigma_c / d x_b of owned atom i from total_stress (current stresses of i and its
-// bonded neighbours), with the corrected gradient weights of pass 1 (this step's kernel
-// cache; cspm2: its cached g_ij). Returns true, with the offset to the surface, if i is in the outer layer: no bonded
-// neighbour lies more than 3/4 dx beyond it along its outward normal -sum_j V_j grad_i W_ij
-// (a neighbour one row further out lies dx beyond; the neighbours of a corner atom along its
-// two faces 0.71 dx).
+// bonded neighbours), with the corrected gradient weights of pass 1 (first order: A_i^{-1};
+// cspm2: the rows of i), over the whole neighbour list of i (the kernel cache holds each pair
+// once; this runs only for atoms near failure). Returns true, with the offset to the surface,
+// if i is in the outer layer: no bonded neighbour lies more than 3/4 dx beyond it along its
+// outward normal -sum_j V_j grad_i W_ij (a neighbour one row further out lies dx beyond; the
+// neighbours of a corner atom along its two faces 0.71 dx).
 bool PairCSPMSolid::stress_gradient(int i, double G[6][3], double surface_offset[3]) const
 {
   const int dim = domain->dimension;
   double **x = atom->x;
+  const int *type = atom->type;
   const char *bonded = bond_slots(i);
   const double *sigma_i = total_stress[i];
+  const double support_sq = kernel.support_radius() * kernel.support_radius();
+  const double inv_h = 1.0 / kernel.smoothing_length();
+  const int *jlist = list->firstneigh[i];
+  const int jnum = list->numneigh[i];
   double M[3][3];
   sym_to_matrix(correction_inverse[i], M);
   double normal[3] = {0.0, 0.0, 0.0};
   for (int c = 0; c < 6; c++) G[c][0] = G[c][1] = G[c][2] = 0.0;
-  for (int e = kernels_begin[i]; e < kernels_end[i]; e++) {
-    if (bonded && !bonded[neighbour_kernels.slot[e]]) continue;
-    const int j = neighbour_kernels.j[e];
-    const double d[3] = {x[i][0] - x[j][0], x[i][1] - x[j][1], dim == 3 ? x[i][2] - x[j][2] : 0.0};
+  // the bonded solid neighbours inside the support, as pass 1 sees them
+  auto neighbour = [&](int jj, double d[3]) {
+    const int j = jlist[jj] & NEIGHMASK;
+    if (!solid_type[type[j]] || (bonded && !bonded[jj])) return -1;
+    for (int b = 0; b < 3; b++) d[b] = b < dim ? x[i][b] - x[j][b] : 0.0;
+    const double rsq = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+    return (rsq >= support_sq || rsq == 0.0) ? -1 : j;
+  };
+  for (int jj = 0; jj < jnum; jj++) {
+    double d[3];
+    const int j = neighbour(jj, d);
+    if (j < 0) continue;
+    double w, dw;
+    const double r = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+    kernel.value_and_derivative(r, w, dw);
     // V_j grad_i W_ij = V_j (W'/r) (x_i - x_j): its sum points into the body
-    const double vfac = volume_of[j] * neighbour_kernels.dw_over_r[e];
+    const double vfac = volume_of[j] * dw / r;
     for (int b = 0; b < dim; b++) normal[b] -= vfac * d[b];
     double g[3] = {0.0, 0.0, 0.0};
     if (correction == Correction::CSPM2) {
-      // g_ij of pass 1 (bonded entries of this step)
-      for (int b = 0; b < dim; b++) g[b] = neighbour_kernels.gradient_weight[dim * e + b];
+      const double p[3] = {-d[0] * inv_h, -d[1] * inv_h, -d[2] * inv_h};
+      quadratic_weight(quadratic_rows[i], dim, p, volume_of[j] * w * inv_h, g);
     } else {
       // V_j (W'/r) A_i^{-1} (x_i - x_j), the weight of the first-order velocity gradient
       for (int b = 0; b < dim; b++) g[b] = vfac * (M[b][0] * d[0] + M[b][1] * d[1] + M[b][2] * d[2]);
@@ -1436,11 +1600,10 @@ bool PairCSPMSolid::stress_gradient(int i, double G[6][3], double surface_offset
   if (!(length > 0.0)) return false;
   for (int b = 0; b < 3; b++) normal[b] /= length;
   const double beyond = 0.75 * particle_spacing;
-  for (int e = kernels_begin[i]; e < kernels_end[i]; e++) {
-    if (bonded && !bonded[neighbour_kernels.slot[e]]) continue;
-    const int j = neighbour_kernels.j[e];
-    double along = 0.0;
-    for (int b = 0; b < dim; b++) along += (x[j][b] - x[i][b]) * normal[b];
+  for (int jj = 0; jj < jnum; jj++) {
+    double d[3];
+    if (neighbour(jj, d) < 0) continue;
+    const double along = -(d[0] * normal[0] + d[1] * normal[1] + d[2] * normal[2]);
     if (along > beyond) return false;
   }
   for (int b = 0; b < 3; b++) surface_offset[b] = 0.5 * particle_spacing * normal[b];

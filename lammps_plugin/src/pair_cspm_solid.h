@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: GPL-2.0-only
 // icecspm: pair_style cspm/solid -- CSPM-corrected solid SPH (paper Eqs. 11-20).
 //
-// Per step (full neighbour list, every per-particle sum local, no reverse communication):
+// Per step (full neighbour list, no reverse communication: a pair of two owned atoms is
+// evaluated once, at its lower-index atom, and adds to the sums of both; a pair with a ghost
+// is evaluated by each of its two owners for its own atom, from the same exchanged data):
 //  pass 1: the corrected velocity gradient L_i, either first order (correction cspm, the
 //          default: the paper's Eqs. 18-20, full matrix A_i with a regularised inverse,
 //          L_i = B_i A_i^{-1}) or second order (correction cspm2: quadratic least-squares
@@ -157,13 +159,15 @@ class PairCSPMSolid : public LAMMPS_NS::Pair {
   double *hourglass_stiffness = nullptr;    // k_i = C E_i (1 - D_i) V0_i / h^2
   double *hourglass_energy_of = nullptr;    // Phi_i (local)
 
-  // solid neighbours inside the support of each owned atom, with the kernel evaluated once per
-  // step in pass 1 and reused by pass 2 (positions do not change between the passes); one
-  // array per quantity (the kernel is evaluated over a contiguous run of r), they only grow,
-  // kernels_begin/end delimit each atom's entries of this step. With cspm2 also the weights
-  // g_ij of pass 1 (the rows of i do not change before pass 2), DIM per entry, for intact pairs;
-  // with artificial stress the factor f_ij^n of each entry, formed at the start of pass 2 over
-  // all entries at once (vector_power.h)
+  // the pairs of each owned atom i inside the support, each pair once: solid neighbours j that
+  // are ghosts or owned with j > i (pass_gradients); the kernel evaluated once per step in pass 1
+  // and reused by pass 2 (positions do not change between the passes); one array per quantity
+  // (the kernel is evaluated over a contiguous run of r), they only grow, kernels_begin/end
+  // delimit each atom's entries of this step. With cspm2 also the weights of pass 1 for intact
+  // pairs, 2 DIM per entry: g_ij with the rows of i, then g_ji with the rows of j (owned j only;
+  // a ghost's is formed in pass 2 from its exchanged rows); with artificial stress the factor
+  // f_ij^n of each entry, formed at the start of pass 2 over all entries at once
+  // (vector_power.h)
   struct NeighbourKernels {
     int count = 0;                     // entries of this step (all atoms)
     std::vector<int> j;                // neighbour index (owned or ghost)
@@ -171,7 +175,7 @@ class PairCSPMSolid : public LAMMPS_NS::Pair {
     std::vector<double> r;             // r_ij
     std::vector<double> w;             // W(r_ij)
     std::vector<double> dw_over_r;     // W'(r_ij) / r_ij
-    std::vector<double> gradient_weight;    // cspm2: g_ij (DIM per entry)
+    std::vector<double> gradient_weight;    // cspm2: g_ij, g_ji (2 DIM per entry)
     std::vector<double> artstress_power;    // artificial stress: f_ij^n, f_ij = W(r_ij)/W(dx)
     void grow(std::size_t n)
     {
@@ -192,6 +196,19 @@ class PairCSPMSolid : public LAMMPS_NS::Pair {
     }
   };
   NeighbourKernels neighbour_kernels;
+  // sums of pass 1 per owned atom, filled from both ends of each pair (pass_gradients): first
+  // order A_i (6, packed) and B_i (DIM x DIM), second order the packed moments M_i
+  // (cspm_quadratic.h) and L_i (DIM x DIM); then the XSPH sum (DIM)
+  template <int DIM, bool SECOND_ORDER>
+  struct PassSumLayout {
+    static constexpr int kA = 0;
+    static constexpr int kB = 6;
+    static constexpr int kMoments = 0;
+    static constexpr int kL = quadratic_moment_count(DIM);
+    static constexpr int kXsph = SECOND_ORDER ? kL + DIM * DIM : kB + DIM * DIM;
+    static constexpr int kStride = kXsph + DIM;
+  };
+  std::vector<double> pass_sums;
   std::vector<int> kernels_begin, kernels_end;    // per owned atom
 
   // reference neighbours of each owned atom for the hourglass control: |X_ij| < support, solid,
@@ -221,6 +238,7 @@ class PairCSPMSolid : public LAMMPS_NS::Pair {
   FixCSPMSolid *fix = nullptr;
   CommMode comm_mode = CommMode::STATE;
   double dt_stable_local = 0.0;
+  std::vector<double> phi_max_of;    // per owned atom, pass 2: the largest -phi_ij (time step)
 
   void allocate();
   void build_bonds();
@@ -236,6 +254,7 @@ class PairCSPMSolid : public LAMMPS_NS::Pair {
   template <int DIM, bool SECOND_ORDER> void pass_gradients(const double *density, bool advance);
   void prepare_stress();
   template <int DIM> void pass_forces(bool advance);
+  void break_owned_slot(int j, int i);
   void update_displacements();
   void update_hourglass_cache();
   void build_hourglass_entries(int i, int first);

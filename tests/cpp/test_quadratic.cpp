@@ -2,7 +2,8 @@
 // Unit tests of cspm_quadratic.h: the second-order gradient weights reproduce the gradient of
 // any quadratic field exactly (to round-off) at interior, free-surface and corner particles of a
 // randomly perturbed lattice in 2D and 3D, where the first-order CSPM gradient does not; the
-// linear fallback takes over where the quadratic moment matrix is singular.
+// linear fallback takes over where the quadratic moment matrix is singular; the moments added
+// from one end of a pair for both atoms equal the moments each atom forms alone.
 // Prints "N passed, N failed" last; exit code 1 on any failure.
 
 #include "cspm_correction.h"
@@ -161,6 +162,53 @@ void fallback_test()
   check(std::fabs(grad[0] - 2.0) < 1e-12 && std::fabs(grad[1] + 3.0) < 1e-12,
         "linear fallback is exact for linear fields", std::fabs(grad[0] - 2.0) + std::fabs(grad[1] + 3.0));
 }
+
+// add_pair_moments fills the moments of both atoms of each pair (the pair visited once); they
+// must equal the moments each atom accumulates from its own side (the full-list form), so that
+// the gradient rows of both agree: compared entry by entry through the rows of a random cloud
+template <int DIM>
+void pair_moments_test(unsigned seed)
+{
+  constexpr int n = DIM == 2 ? 5 : 9;
+  constexpr int count = quadratic_moment_count(DIM);
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> coord(-1.5, 1.5), weight(0.1, 1.0);
+  const int natoms = 12;
+  std::vector<Point> pts(natoms);
+  std::vector<double> w(natoms);
+  for (int a = 0; a < natoms; a++) {
+    for (int c = 0; c < 3; c++) pts[a].x[c] = c < DIM ? coord(rng) : 0.0;
+    w[a] = weight(rng);
+  }
+  std::vector<double> paired(natoms * count, 0.0);
+  std::vector<QuadraticFit> alone(natoms, QuadraticFit(DIM));
+  for (int i = 0; i < natoms; i++)
+    for (int j = 0; j < natoms; j++) {
+      if (i == j) continue;
+      double p[3];
+      for (int c = 0; c < 3; c++) p[c] = pts[j].x[c] - pts[i].x[c];
+      const double wij = w[j] * std::exp(-(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]));
+      alone[i].add(p, wij);
+      if (j > i) {
+        const double wji = w[i] * std::exp(-(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]));
+        add_pair_moments<DIM>(p, wij, wji, &paired[i * count], &paired[j * count]);
+      }
+    }
+  double worst = 0.0;
+  for (int i = 0; i < natoms; i++) {
+    double rows_alone[3 * kMaxQuadraticTerms], rows_paired[3 * kMaxQuadraticTerms];
+    const int kind_alone = alone[i].rows(rows_alone);
+    const int kind_paired = rows_from_moments<DIM>(&paired[i * count], rows_paired);
+    check(kind_alone == 2 && kind_paired == 2, "pair moments: quadratic fit on both sides", kind_paired);
+    double scale = 0.0;
+    for (int k = 0; k < DIM * n; k++) scale = std::fmax(scale, std::fabs(rows_alone[k]));
+    for (int k = 0; k < DIM * n; k++)
+      worst = std::fmax(worst, std::fabs(rows_alone[k] - rows_paired[k]) / scale);
+  }
+  // both sums add the same terms in a different order: round-off of a 5x5 / 9x9 solve
+  check(worst < 1.0e-10, DIM == 2 ? "2D pair moments give the rows of the one-sided fit"
+                                  : "3D pair moments give the rows of the one-sided fit", worst);
+}
 }    // namespace
 
 int main()
@@ -169,6 +217,8 @@ int main()
   lattice_test(2, 14, 12u);
   lattice_test(3, 8, 13u);
   fallback_test();
+  pair_moments_test<2>(21u);
+  pair_moments_test<3>(22u);
   std::printf("%d passed, %d failed\n", passed, failed);
   return failed == 0 ? 0 : 1;
 }
