@@ -11,7 +11,9 @@
 #include "fix_cspm_solid.h"
 #include "fix_ice_damping.h"
 #include "fix_ice_foundation.h"
+#include "pair_cspm_contact.h"
 #include "pair_cspm_solid.h"
+#include "pair_cspm_water.h"
 
 #include "lammps.h"
 #include "utils.h"
@@ -28,6 +30,16 @@ namespace {
 void *create_pair_cspm_solid(void *lmp)
 {
   return new PairCSPMSolid(static_cast<LAMMPS_NS::LAMMPS *>(lmp));
+}
+
+void *create_pair_cspm_water(void *lmp)
+{
+  return new PairCSPMWater(static_cast<LAMMPS_NS::LAMMPS *>(lmp));
+}
+
+void *create_pair_cspm_contact(void *lmp)
+{
+  return new PairCSPMContact(static_cast<LAMMPS_NS::LAMMPS *>(lmp));
 }
 
 void *create_fix_cspm_solid(void *lmp, int narg, char **arg)
@@ -84,6 +96,16 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
   plugin.name = "cspm/solid";
   plugin.info = "CSPM-corrected solid SPH (icecspm)";
   plugin.creator.v1 = &icecspm::create_pair_cspm_solid;
+  reg(&plugin, lmp);
+
+  plugin.name = "cspm/water";
+  plugin.info = "weakly compressible SPH water, Tait EOS, quintic kernel (icecspm)";
+  plugin.creator.v1 = &icecspm::create_pair_cspm_water;
+  reg(&plugin, lmp);
+
+  plugin.name = "cspm/contact";
+  plugin.info = "repulsive Lennard-Jones-type boundary force of Monaghan 1994 (icecspm)";
+  plugin.creator.v1 = &icecspm::create_pair_cspm_contact;
   reg(&plugin, lmp);
 
   plugin.style = "fix";

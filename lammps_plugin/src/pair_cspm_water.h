@@ -1,0 +1,99 @@
+// SPDX-License-Identifier: GPL-2.0-only
+// icecspm: pair_style cspm/water -- weakly compressible SPH water (paper Eqs. 24-26,
+// physics.md §5.4) with the quintic kernel of the solid (kernel_quintic.h, support 3h).
+//
+//   continuity (Eq. 24):  drho_i/dt = sum_j m_j v_ij . grad_i W_ij
+//   momentum   (Eq. 24):  dv_i/dt   = -sum_j m_j (p_i/rho_i^2 + p_j/rho_j^2 + Pi_ij) grad_i W_ij
+//                                     (+ g and external forces from other fixes and styles)
+//   Tait EOS   (Eqs. 25-26): p = B [(rho/rho0)^gamma - 1], B = rho0 c0^2 / gamma (water_eos.h)
+//   Pi_ij: Monaghan artificial viscosity with c(rho) of the EOS (water_eos.h)
+// grad_i W_ij = W'(r_ij) x_ij / r_ij, x_ij = x_i - x_j, v_ij = v_i - v_j, with v = atom->vest,
+// the velocity estimate of fix sph at the time of the positions (as pair sph/taitwater).
+//
+// Half neighbour list (LAMMPS's default request): each pair is visited once; the force and
+// both density rates are added to i and j, and with newton_pair on the ghost parts of f and
+// drho reach their owners through the reverse communication of atom_style sph. p_i/rho_i^2
+// and c_i are computed once per atom (owned and ghost) before the pair loop.
+// Optional Shepard re-initialisation every N steps: rho_i = sum_j m_j W_ij / sum_j V_j W_ij
+// over water neighbours and i itself (reverse, then forward communication).
+// Energy: the pair energy is the compression energy sum_i m_i u(rho_i) (water_eos.h), so that
+// ke + pe is conserved without viscosity; the virial is tallied pair by pair.
+// Under pair_style hybrid/overlay the style sees only the type pairs given to it (water-water);
+// walls, ice and structures couple through other styles (pair_style cspm/contact).
+
+#ifdef PAIR_CLASS
+#else
+
+#ifndef ICECSPM_PAIR_CSPM_WATER_H
+#define ICECSPM_PAIR_CSPM_WATER_H
+
+#include "kernel_quintic.h"
+#include "pair.h"
+#include "water_eos.h"
+
+#include <vector>
+
+namespace icecspm {
+
+class PairCSPMWater : public LAMMPS_NS::Pair {
+ public:
+  PairCSPMWater(LAMMPS_NS::LAMMPS *);
+  ~PairCSPMWater() override;
+
+  void compute(int, int) override;
+  void settings(int, char **) override;
+  void coeff(int, char **) override;
+  void init_style() override;
+  double init_one(int, int) override;
+  void write_restart(FILE *) override;
+  void read_restart(FILE *) override;
+  void write_restart_settings(FILE *) override;
+  void read_restart_settings(FILE *) override;
+  int pack_forward_comm(int, int *, double *, int, int *) override;
+  void unpack_forward_comm(int, int, double *) override;
+  int pack_reverse_comm(int, int, double *) override;
+  void unpack_reverse_comm(int, int *, double *) override;
+  double memory_usage() override;
+
+  // the stable time step estimate at rest, C h / (c0 (1 + 0.6 alpha)) with C = kCourant
+  // (docs/pair_cspm_water.rst gives the full estimate with the velocities)
+  double stable_timestep_at_rest() const;
+
+ private:
+  // settings
+  QuinticKernel kernel;
+  TaitWater eos;
+  double visc_alpha = 0.1, visc_beta = 0.0;
+  int reinit_every = 0;
+  bool predict_density = true;    // pressure from the end-of-step density (see compute)
+  double half_step = 0.0;         // fix sph's dt/2 (times ftm2v) of the prediction
+
+  // per type: 1 for a water type (pair_coeff I I or I J)
+  std::vector<char> water_type;
+
+  // per atom (owned + ghost), work arrays
+  int nmax_alloc = 0;
+  double *force_density = nullptr;    // the density the forces use (predicted or current)
+  double *pressure_term = nullptr;    // p_i / rho_i^2
+  double *sound_speed = nullptr;      // c(rho_i)
+  double *shepard_sum = nullptr;      // sum_j m_j W_ij
+  double *shepard_volume = nullptr;   // sum_j (m_j / rho_j) W_ij
+
+  // the kernel gradient factor W'(r)/r of each neighbour-list slot of this step (0 beyond 3h)
+  std::vector<double> gradient_factor;
+
+  enum class CommMode { DENSITY, SHEPARD, RATE, PREDICTED };
+  CommMode comm_mode = CommMode::DENSITY;
+
+  void allocate();
+  void grow_work_arrays();
+  void reinitialise_density();
+  void pass_continuity();
+  void fill_force_density(bool predict);
+  void fill_equation_of_state();
+};
+
+}    // namespace icecspm
+
+#endif
+#endif
