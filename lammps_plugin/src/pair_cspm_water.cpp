@@ -44,7 +44,7 @@ PairCSPMWater::PairCSPMWater(LAMMPS *lmp) : Pair(lmp)
   restartinfo = 1;
   one_coeff = 0;
   manybody_flag = 0;
-  comm_forward = 1;    // rho after a Shepard re-initialisation, or the predicted density
+  comm_forward = 3;    // vest at setup, rho after a Shepard re-initialisation, or the predicted density
   comm_reverse = 2;    // the two Shepard sums, or drho
 }
 
@@ -397,6 +397,12 @@ void PairCSPMWater::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
   grow_work_arrays();
+  // at setup fix sph sets vest = v of the owned atoms after the ghosts were made (their vest is
+  // stale until the first step's forward communication): send it
+  if (update->setupflag) {
+    comm_mode = CommMode::VELOCITY_ESTIMATE;
+    comm->forward_comm(this);
+  }
   if (reinit_every > 0 && !update->setupflag && update->ntimestep % reinit_every == 0)
     reinitialise_density();
   pass_continuity();
@@ -470,8 +476,21 @@ void PairCSPMWater::compute(int eflag, int vflag)
    communication
 ------------------------------------------------------------------------------------------------ */
 
-int PairCSPMWater::pack_forward_comm(int n, int *list_in, double *buf, int, int *)
+int PairCSPMWater::pack_forward_comm(int n, int *list_in, double *buf, int pbc_flag, int *)
 {
+  if (comm_mode == CommMode::VELOCITY_ESTIMATE) {
+    // velocities need no periodic shift (no deform remap of v in this style)
+    double **vest = atom->vest;
+    int m = 0;
+    for (int k = 0; k < n; k++) {
+      const int j = list_in[k];
+      buf[m++] = vest[j][0];
+      buf[m++] = vest[j][1];
+      buf[m++] = vest[j][2];
+    }
+    (void) pbc_flag;
+    return m;
+  }
   // DENSITY: rho after a Shepard re-initialisation; PREDICTED: the density of the forces
   const double *source = comm_mode == CommMode::PREDICTED ? force_density : atom->rho;
   for (int k = 0; k < n; k++) buf[k] = source[list_in[k]];
@@ -480,6 +499,16 @@ int PairCSPMWater::pack_forward_comm(int n, int *list_in, double *buf, int, int 
 
 void PairCSPMWater::unpack_forward_comm(int n, int first, double *buf)
 {
+  if (comm_mode == CommMode::VELOCITY_ESTIMATE) {
+    double **vest = atom->vest;
+    int m = 0;
+    for (int i = first; i < first + n; i++) {
+      vest[i][0] = buf[m++];
+      vest[i][1] = buf[m++];
+      vest[i][2] = buf[m++];
+    }
+    return;
+  }
   double *target = comm_mode == CommMode::PREDICTED ? force_density : atom->rho;
   for (int k = 0; k < n; k++) target[first + k] = buf[k];
 }

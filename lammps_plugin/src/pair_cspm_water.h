@@ -82,7 +82,7 @@ class PairCSPMWater : public LAMMPS_NS::Pair {
   // the kernel gradient factor W'(r)/r of each neighbour-list slot of this step (0 beyond 3h)
   std::vector<double> gradient_factor;
 
-  enum class CommMode { DENSITY, SHEPARD, RATE, PREDICTED };
+  enum class CommMode { DENSITY, SHEPARD, RATE, PREDICTED, VELOCITY_ESTIMATE };
   CommMode comm_mode = CommMode::DENSITY;
 
   void allocate();

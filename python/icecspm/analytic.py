@@ -38,6 +38,12 @@ __all__ = [
     "c_s",
     "c0",
     "stable_dt",
+    "tait_pressure",
+    "tait_density",
+    "monaghan_sound_speed",
+    "paper_sound_speed",
+    "water_stable_dt",
+    "ritter_front",
     "cantilever_kl",
     "cantilever_omega",
     "cantilever_period",
@@ -834,3 +840,49 @@ def pmb_stable_dt(E: float, rho: float, horizon_over_dx: float, dx: float) -> fl
     _positive(rho=rho)
     c = pmb_micromodulus(E, horizon_over_dx, dx)
     return math.sqrt(2.0 * rho / (c * pmb_lattice_sums(horizon_over_dx, dx)[1]))
+
+
+# --------------------------------------------------------------------------- water (§5.4)
+def tait_pressure(rho, rho0: float, c0: float, gamma: float = 7.0):
+    """Tait EOS of ``pair_style cspm/water`` (paper Eqs. 25-26): p = B [(rho/rho0)^gamma - 1],
+    B = rho0 c0^2 / gamma."""
+    _positive(rho0=rho0, c0=c0)
+    B = rho0 * c0 * c0 / gamma
+    return B * ((np.asarray(rho, dtype=float) / rho0) ** gamma - 1.0)
+
+
+def tait_density(p, rho0: float, c0: float, gamma: float = 7.0):
+    """Inverse of :func:`tait_pressure`: rho0 (1 + p/B)^(1/gamma)."""
+    _positive(rho0=rho0, c0=c0)
+    B = rho0 * c0 * c0 / gamma
+    return rho0 * (1.0 + np.asarray(p, dtype=float) / B) ** (1.0 / gamma)
+
+
+def monaghan_sound_speed(depth: float, g: float = G_GRAVITY) -> float:
+    """Monaghan (1994): c0^2 = 200 g H, i.e. B = 200 rho0 g H / gamma (physics.md §5.4)."""
+    _positive(depth=depth, g=g)
+    return math.sqrt(200.0 * g * depth)
+
+
+def paper_sound_speed(depth: float, g: float = G_GRAVITY) -> float:
+    """The paper's B = 100 g d rho_w / gamma, i.e. c0 = 10 sqrt(g d) (physics.md §5.4)."""
+    _positive(depth=depth, g=g)
+    return math.sqrt(100.0 * g * depth)
+
+
+def water_stable_dt(h: float, c0: float, alpha: float = 0.0, vmax: float = 0.0,
+                    beta: float = 0.0, mumax: float = 0.0, cfl: float = 0.25) -> float:
+    """Stable time step of ``pair_style cspm/water`` (docs/pair_cspm_water.rst,
+    physics.md §3.8): C min(h / (c + |v|max), h / (c + 0.6 (alpha c + beta max|mu|))),
+    C = ``cfl``, with c = c0 (weak compressibility: c differs from c0 by about half the
+    density variation times gamma - 1).  At rest it is C h / (c0 (1 + 0.6 alpha)), the value
+    the pair style warns about."""
+    _positive(h=h, c0=c0, cfl=cfl)
+    return cfl * min(h / (c0 + vmax), h / (c0 + 0.6 * (alpha * c0 + beta * mumax)))
+
+
+def ritter_front(t, depth: float, g: float = G_GRAVITY):
+    """Ritter's (1892) ideal dam break on a dry bed (shallow water): the front advances at
+    2 sqrt(g H), so its distance from the dam is 2 sqrt(g H) t."""
+    _positive(depth=depth, g=g)
+    return 2.0 * math.sqrt(g * depth) * np.asarray(t, dtype=float)

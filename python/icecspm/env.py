@@ -39,6 +39,8 @@ __all__ = [
 #: (category, name) of every style the plugin must register.  Add new styles here.
 EXPECTED_STYLES: list[tuple[str, str]] = [
     ("pair", "cspm/solid"),
+    ("pair", "cspm/water"),
+    ("pair", "cspm/contact"),
     ("compute", "cspm/atom"),
     ("compute", "cspm/fragment/atom"),
     ("fix", "cspm/solid"),
