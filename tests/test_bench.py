@@ -101,6 +101,31 @@ def test_deck_renders(tmp_path, st, dim):
         assert ("damage" in pair_line) == (st.variant == "damage")
         assert ("correction cspm2" in pair_line) == st.variant.startswith("cspm2")
         assert ("hourglass 1" in pair_line) == (st.variant == "cspm2-hourglass")
+    if st.style == "cspm/water":
+        assert "fix integrate all sph" in text and "pair_coeff * *" in text
+
+
+@pytest.mark.parametrize("dim", [2, 3])
+def test_water_decks_are_like_for_like(tmp_path, dim):
+    """cspm/water and sph/taitwater: the same block, mass, rho0, c0, time step, skin,
+    integrator and communication; the quintic support 3h equals sph/taitwater's cutoff;
+    the same viscosity coefficient 1 (both Monaghan's alpha)."""
+    block = _tiny(dim)
+    ours, info_o = render_deck(style_by_name("cspm/water", "water"), block, tmp_path / "o", 1, 1)
+    peer, info_p = render_deck(style_by_name("sph/taitwater", "water"), block, tmp_path / "p", 1, 1)
+    lo, lp = ours.read_text().splitlines(), peer.read_text().splitlines()
+    same = ("mass", "set group", "timestep", "neighbor", "neigh_modify", "comm_modify", "fix",
+            "lattice", "region", "create_atoms", "velocity", "variable", "run")
+    for key in same:
+        assert [x for x in lo if x.startswith(key)] == [x for x in lp if x.startswith(key)], key
+    (pair_o,) = [x.split() for x in lo if x.startswith("pair_style")]
+    (coeff_p,) = [x.split() for x in lp if x.startswith("pair_coeff")]
+    rho0, c0, h = map(float, pair_o[2:5])
+    assert pair_o[5:] == ["viscosity", "1.0"]
+    assert (rho0, c0) == (float(coeff_p[3]), float(coeff_p[4]))
+    assert float(coeff_p[5]) == 1.0                       # sph/taitwater's viscosity
+    assert 3.0 * h == pytest.approx(float(coeff_p[6]), rel=1e-14)
+    assert info_o["dt"] == info_p["dt"] and info_o["c0"] == info_p["c0"]
 
 
 @pytest.mark.parametrize("dim", [2, 3])
@@ -125,7 +150,7 @@ def test_deck_errors(tmp_path):
     with pytest.raises(IcecspmError, match=">= 1"):
         render_deck(style_by_name("cspm/solid", "elastic"), _tiny(2), tmp_path, 0, 10)
     with pytest.raises(IcecspmError, match="no benchmark style"):
-        style_by_name("cspm/water", "water")
+        style_by_name("cspm/water", "foam")
     with pytest.raises(IcecspmError):
         Block(2, 10, 10, 3)
 
@@ -136,8 +161,8 @@ def test_plan_sets_and_steps():
     sizes = {(c.block.dim, c.block.natoms) for c in quick}
     assert sizes == {(2, 19881), (3, 19683), (2, 10000)}
     assert {c.ranks for c in quick} == {1, 2}
-    # 4 styles in 2D, 5 in 3D, the level-ice sheet, on 1 and 2 ranks; 2 options x 2D/3D, 1 rank
-    assert len(quick) == 2 * (4 + 5 + 1) + 4
+    # 5 styles in 2D, 6 in 3D, the level-ice sheet, on 1 and 2 ranks; 2 options x 2D/3D, 1 rank
+    assert len(quick) == 2 * (5 + 6 + 1) + 4
     assert {(c.style.variant, c.block.dim, c.ranks) for c in quick if c.group == "options"} == {
         (v, d, 1) for v in ("cspm2", "cspm2-hourglass") for d in (2, 3)}
     sweep = sorted(c.block.natoms for c in full if c.group == "sweep")
@@ -182,14 +207,20 @@ def test_record_keys_exact(tiny_runs, tmp_path):
     # details are keyed the same way as results, row by row
     for row, det in zip(rec["results"], rec["details"]):
         assert all(det[k] == row[k] for k in ("style", "variant", "dim", "ranks", "natoms"))
-    assert {x["style"] for x in rec["not_implemented"]} == {"cspm/water"}
+    assert rec["not_implemented"] == []
+    # our water beside LAMMPS's on the same tiny block, never our water as a peer of the solid
+    water = [x for x in rec["ratios"] if x["ours"] == "cspm/water water"]
+    assert {(x["peer"], x["dim"]) for x in water} == {("sph/taitwater water", 2),
+                                                      ("sph/taitwater water", 3)}
+    assert all(x["peer"] != "cspm/water water" for x in rec["ratios"])
     assert all(isinstance(t["pass"], bool) for t in rec["targets"])
     jpath, mpath = tmp_path / "b.json", tmp_path / "b.md"
     bench.write_record(rec, jpath, mpath)
     back = json.loads(jpath.read_text())
     assert [list(r) for r in back["results"]] == [list(RESULT_KEYS)] * len(configs)
     md = mpath.read_text()
-    assert "not implemented" in md and "## Targets (issue 6)" in md
+    assert "not implemented" not in md and "## Targets (issue 6)" in md
+    assert "| cspm/water water | sph/taitwater water | 2 | 1 |" in md
 
 
 # ---------------------------------------------------------------- record from synthetic timings
@@ -222,6 +253,8 @@ def test_targets_ratios_scaling_and_estimate():
         _fake("smd/tlsph", "elastic", 3, n3, 1, [0.05e6, 0.05e6, 0.05e6]),
         _fake("cspm/solid", "level-ice", 2, nl, 2, [0.5e6, 0.5e6, 0.5e6]),
         _fake("cspm/solid", "cspm2", 2, n2, 1, [0.4e6, 0.4e6, 0.4e6]),
+        _fake("cspm/water", "water", 2, n2, 1, [2.0e6, 2.0e6, 2.0e6]),
+        _fake("sph/taitwater", "water", 2, n2, 1, [2.5e6, 2.5e6, 2.5e6]),
     ])
     rec = bench.build_record(measured, [], quick=True, repeats=3,
                              load_before=(1.5, 1.0, 1.0), load_after=(0.2, 0.2, 0.2))
@@ -244,7 +277,12 @@ def test_targets_ratios_scaling_and_estimate():
     assert {(x["ours"], x["peer"], x["dim"]) for x in rec["ratios"]} == {
         ("cspm/solid elastic", "smd/tlsph elastic", 2),
         ("cspm/solid damage", "smd/tlsph elastic", 2),
-        ("cspm/solid elastic", "smd/tlsph elastic", 3)}
+        ("cspm/solid elastic", "smd/tlsph elastic", 3),
+        ("cspm/solid elastic", "sph/taitwater water", 2),
+        ("cspm/solid damage", "sph/taitwater water", 2),
+        ("cspm/water water", "sph/taitwater water", 2)}
+    (w,) = [x for x in rec["ratios"] if x["ours"] == "cspm/water water"]
+    assert w["ratio"] == pytest.approx(0.8)
     # options: cost over the elastic default from the same record; unmeasured ones left out
     assert rec["options"] == [{"variant": "cspm2", "dim": 2, "ranks": 1,
                                "atom_steps_per_s_per_core": pytest.approx(0.4e6),

@@ -170,6 +170,10 @@ STYLES: tuple[Style, ...] = (
     Style("cspm/solid", "damage", (2, 3), True, {2: 5.8e5, 3: 1.2e5},
           "ours with damage 2.4e6 4.0e6 (Drucker-Prager onset, bonds, contact; the "
           "style's damage defaults)"),
+    Style("cspm/water", "water", (2, 3), True, {2: 2.5e6, 3: 4.0e5},
+          "ours: WCSPH water, rho0 = 1000, Tait EOS with the same c0 = sqrt(100 g d) as "
+          "sph/taitwater, viscosity alpha = 1 (beta = 0), quintic kernel h = 1.2 dx "
+          "(support 3h = 3.6 dx, as sph/taitwater's cutoff), the same time step, fix sph"),
     Style("sph/taitwater", "water", (2, 3), False, {2: 3.3e6, 3: 6.0e5},
           "LAMMPS SPH package: water, rho0 = 1000, Tait EOS with c0 = sqrt(100 g d) "
           "(the paper's B = 100 g d rho_w / gamma, d = the block's height), viscosity 1, "
@@ -197,12 +201,9 @@ OPTION_STYLES: tuple[Style, ...] = (
 OPTION_KEYWORDS = {"cspm2": "correction cspm2",
                    "cspm2-hourglass": "correction cspm2 hourglass 1 quadratic"}
 
-#: style variants issue 6 asks for that do not exist yet: listed, never measured
-NOT_IMPLEMENTED: tuple[dict, ...] = (
-    {"style": "cspm/water", "variant": "water",
-     "reason": "our water style (WCSPH, pair_style cspm/water) is not implemented yet "
-               "(docs/architecture.md); no numbers"},
-)
+#: style variants issue 6 asks for that do not exist yet: listed, never measured (none left;
+#: the record keeps the key)
+NOT_IMPLEMENTED: tuple[dict, ...] = ()
 
 #: the level-ice configuration of the estimate (Table 1 pair settings, damage on)
 LEVEL_ICE_STYLE = Style(
@@ -327,6 +328,23 @@ def _deck_body(st: Style, block: Block) -> tuple[list[str], list[str], list[str]
                 f"fix solid all cspm/solid cfl {_fmt(CFL)}",
                 f"timestep {_fmt(dt)}"]
         thermo = ["f_solid[4]"]
+        atom_style = "sph"
+    elif st.style == "cspm/water":
+        # like-for-like with sph/taitwater below: block, mass, rho0, c0, dt, support 3.6 dx,
+        # viscosity 1, skin, fix sph, comm_modify vel yes
+        rho_w = m["rho_water"]
+        c0 = water_c0(block)
+        dt = water_dt(block)
+        pre = ["comm_modify vel yes"]
+        body = [f"mass 1 {_fmt(rho_w * vol)}",
+                f"set group all sph/rho {_fmt(rho_w)}",
+                f"pair_style cspm/water {_fmt(rho_w)} {_fmt(c0)} {_fmt(h)} viscosity 1.0",
+                "pair_coeff * *",
+                *_neighbor(block),
+                "fix integrate all sph",
+                f"timestep {_fmt(dt)}"]
+        info["c0"] = c0
+        info["dt_rule"] = "the time step of the sph/taitwater deck"
         atom_style = "sph"
     elif st.style == "sph/taitwater":
         rho_w = m["rho_water"]
@@ -828,9 +846,9 @@ def level_ice_estimate(rows: list[dict], details: list[dict]) -> dict:
                        f"cspm/solid (cfl {CFL}, its default) at |v| = max|phi| = "
                        f"{LEVEL_ICE_SPEED} m/s"),
            "steps": steps,
-           "excludes": "water (pair_style cspm/water is not implemented), the slope "
-                       "structure, the elastic foundation, output, and any change of cost "
-                       "while the ice breaks",
+           "excludes": "water (pair_style cspm/water, measured on its own above), the "
+                       "slope structure, the elastic foundation, output, and any change of "
+                       "cost while the ice breaks",
            "by_ranks": {}}
     for r in (1, 2):
         row = _find(rows, style="cspm/solid", variant="level-ice", ranks=r, natoms=n)
@@ -865,16 +883,19 @@ def build_record(measured: dict, failures: list[dict], *, quick: bool, repeats: 
     details = [p[1] for p in pairs]
     ours = [r for r in rows if r["style"] == "cspm/solid" and r["variant"] in
             ("elastic", "damage")]
-    peers = [r for r in rows if r["style"] != "cspm/solid"]
+    our_styles = {s.style for s in STYLES + OPTION_STYLES + (LEVEL_ICE_STYLE,) if s.ours}
+    peers = [r for r in rows if r["style"] not in our_styles]
+    # our water beside LAMMPS's water only (the same deck but the pair style)
+    water_pairs = [(o, p) for o in rows if (o["style"], o["variant"]) == ("cspm/water", "water")
+                   for p in peers if (p["style"], p["variant"]) == ("sph/taitwater", "water")]
     ratios = []
-    for o in ours:
-        for p in peers:
-            if (p["dim"], p["ranks"], p["natoms"]) == (o["dim"], o["ranks"], o["natoms"]):
-                ratios.append({"ours": f"{o['style']} {o['variant']}",
-                               "peer": f"{p['style']} {p['variant']}", "dim": o["dim"],
-                               "ranks": o["ranks"], "natoms": o["natoms"],
-                               "ratio": o["atom_steps_per_s_per_core"]
-                               / p["atom_steps_per_s_per_core"]})
+    for o, p in [(o, p) for o in ours for p in peers] + water_pairs:
+        if (p["dim"], p["ranks"], p["natoms"]) == (o["dim"], o["ranks"], o["natoms"]):
+            ratios.append({"ours": f"{o['style']} {o['variant']}",
+                           "peer": f"{p['style']} {p['variant']}", "dim": o["dim"],
+                           "ranks": o["ranks"], "natoms": o["natoms"],
+                           "ratio": o["atom_steps_per_s_per_core"]
+                           / p["atom_steps_per_s_per_core"]})
     scaling = []
     for r2 in rows:
         if r2["ranks"] != 2:
