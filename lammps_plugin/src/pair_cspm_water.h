@@ -10,10 +10,15 @@
 // grad_i W_ij = W'(r_ij) x_ij / r_ij, x_ij = x_i - x_j, v_ij = v_i - v_j, with v = atom->vest,
 // the velocity estimate of fix sph at the time of the positions (as pair sph/taitwater).
 //
-// Half neighbour list (LAMMPS's default request): each pair is visited once; the force and
-// both density rates are added to i and j, and with newton_pair on the ghost parts of f and
-// drho reach their owners through the reverse communication of atom_style sph. p_i/rho_i^2
-// and c_i are computed once per atom (owned and ghost) before the pair loop.
+// Half neighbour list (LAMMPS's default request), two passes per step:
+//   1. continuity: drho of both atoms of each pair (ghost parts reverse-communicated at once
+//      and cleared), W'(r)/r of each neighbour slot kept;
+//   2. the density of the forces: by default the density fix sph will hold at the end of the
+//      step, rho + (dt/2) drho (fix sph's second half step), forward-communicated to ghosts;
+//      fix sph alone leaves atom->rho half a step behind the positions, and that lag makes
+//      inviscid water unstable (docs/pair_cspm_water.rst); then p/rho^2 and c once per atom
+//      (owned and ghost) and the momentum pass, forces to i and j (newton_pair on: the ghost
+//      forces reach their owners through LAMMPS's reverse communication).
 // Optional Shepard re-initialisation every N steps: rho_i = sum_j m_j W_ij / sum_j V_j W_ij
 // over water neighbours and i itself (reverse, then forward communication).
 // Energy: the pair energy is the compression energy sum_i m_i u(rho_i) (water_eos.h), so that
