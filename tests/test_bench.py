@@ -161,8 +161,11 @@ def test_plan_sets_and_steps():
     sizes = {(c.block.dim, c.block.natoms) for c in quick}
     assert sizes == {(2, 19881), (3, 19683), (2, 10000)}
     assert {c.ranks for c in quick} == {1, 2}
-    # 5 styles in 2D, 6 in 3D, the level-ice sheet, on 1 and 2 ranks; 2 options x 2D/3D, 1 rank
-    assert len(quick) == 2 * (5 + 6 + 1) + 4
+    # 5 styles in 2D, 6 in 3D, the level-ice sheet first order and cspm2, on 1 and 2 ranks;
+    # 2 options x 2D/3D, 1 rank
+    assert len(quick) == 2 * (5 + 6 + 2) + 4
+    assert {(c.style.variant, c.ranks) for c in quick if c.group == "level-ice"} == {
+        (v, r) for v in ("level-ice", "level-ice-cspm2") for r in (1, 2)}
     assert {(c.style.variant, c.block.dim, c.ranks) for c in quick if c.group == "options"} == {
         (v, d, 1) for v in ("cspm2", "cspm2-hourglass") for d in (2, 3)}
     sweep = sorted(c.block.natoms for c in full if c.group == "sweep")
@@ -177,7 +180,8 @@ def test_plan_sets_and_steps():
 def tiny_runs(tmp_path_factory, plugin):
     out = tmp_path_factory.mktemp("bench")
     configs = [Config(st, _tiny(dim), 1, 20, 5) for st, dim in _all_configs()]
-    configs.append(Config(bench.LEVEL_ICE_STYLE, Block(2, 100, 4), 1, 20, 5, group="level-ice"))
+    for st in bench.LEVEL_ICE_STYLES:
+        configs.append(Config(st, Block(2, 100, 4), 1, 20, 5, group="level-ice"))
     measured, failures = bench.run_plan(configs, out, repeats=1, progress=None)
     return configs, measured, failures
 
@@ -226,7 +230,7 @@ def test_record_keys_exact(tiny_runs, tmp_path):
 # ---------------------------------------------------------------- record from synthetic timings
 def _fake(style, variant, dim, natoms, ranks, rates, steps=100):
     st = style_by_name(style, variant)
-    block = bench.LEVEL_ICE if variant == "level-ice" else (
+    block = bench.LEVEL_ICE if variant.startswith("level-ice") else (
         bench.BLOCK_2D if dim == 2 else bench.BLOCK_3D)
     assert block.natoms == natoms
     cfg = Config(st, block, ranks, steps, 10)
@@ -252,6 +256,7 @@ def test_targets_ratios_scaling_and_estimate():
         _fake("cspm/solid", "elastic", 3, n3, 1, [0.1e6, 0.1e6, 0.1e6]),
         _fake("smd/tlsph", "elastic", 3, n3, 1, [0.05e6, 0.05e6, 0.05e6]),
         _fake("cspm/solid", "level-ice", 2, nl, 2, [0.5e6, 0.5e6, 0.5e6]),
+        _fake("cspm/solid", "level-ice-cspm2", 2, nl, 2, [0.25e6, 0.25e6, 0.25e6]),
         _fake("cspm/solid", "cspm2", 2, n2, 1, [0.4e6, 0.4e6, 0.4e6]),
         _fake("cspm/water", "water", 2, n2, 1, [2.0e6, 2.0e6, 2.0e6]),
         _fake("sph/taitwater", "water", 2, n2, 1, [2.5e6, 2.5e6, 2.5e6]),
@@ -293,6 +298,12 @@ def test_targets_ratios_scaling_and_estimate():
     assert est["steps"] == steps and est["dt_s"] < est["fix_stable_dt_at_rest_s"]
     assert est["by_ranks"]["2"]["wall_s"] == pytest.approx(nl * steps / (2 * 0.5e6))
     assert "1" not in est["by_ranks"]
+    # icecspm's case: cspm2 throughput, the case's own dt_factor (more steps than the paper's)
+    case = est["icecspm_case"]
+    assert case["dt_s"] == pytest.approx(est["dt_s"] * 0.5 / bench.DT_FACTOR)
+    assert case["steps"] == math.ceil(5.0 / case["dt_s"])
+    assert case["by_ranks"]["2"]["wall_s"] == pytest.approx(nl * case["steps"] / (2 * 0.25e6))
+    assert "icecspm run icebreaking" in bench.markdown(rec)
     assert "contaminated" in rec["machine"]["load_note"]
     assert "contaminated" in bench.markdown(rec)
 

@@ -211,10 +211,17 @@ LEVEL_ICE_STYLE = Style(
     "ours on the paper's level-ice sheet with its Table 1 settings: viscosity 5 5, "
     "artificial stress 0.5 2.55 principal, density re-initialisation every 20 steps "
     "(Shepard), damage 2.4e6 4.0e6")
+#: the same sheet and settings with correction cspm2, the correction of icecspm's own
+#: icebreaking case (first-order CSPM bends too softly at 10 particles through the thickness)
+LEVEL_ICE_CSPM2_STYLE = Style(
+    "cspm/solid", "level-ice-cspm2", (2,), True, {2: 3.0e5},
+    "ours on the level-ice sheet with the Table 1 settings and correction cspm2, as "
+    "`icecspm run icebreaking` runs it")
+LEVEL_ICE_STYLES = (LEVEL_ICE_STYLE, LEVEL_ICE_CSPM2_STYLE)
 
 
 def style_by_name(style: str, variant: str) -> Style:
-    for s in STYLES + OPTION_STYLES + (LEVEL_ICE_STYLE,):
+    for s in STYLES + OPTION_STYLES + LEVEL_ICE_STYLES:
         if s.style == style and s.variant == variant:
             return s
     raise IcecspmError(f"no benchmark style {style} {variant}; accepted: "
@@ -304,11 +311,13 @@ def _deck_body(st: Style, block: Block) -> tuple[list[str], list[str], list[str]
     pre: list[str] = []
     thermo: list[str] = []
     if st.style == "cspm/solid":
-        if st.variant == "level-ice":
+        if st.variant in ("level-ice", "level-ice-cspm2"):
             pair = (f"pair_style cspm/solid {_fmt(h)} {_fmt(dx)} viscosity {_fmt(m['alpha'])} "
                     f"{_fmt(m['beta'])} artstress {_fmt(m['eps_r'])} {_fmt(m['n_as'])} "
                     f"principal reinit {m['reinit']} shepard damage {_fmt(m['sigma_t'])} "
                     f"{_fmt(m['sigma_c'])}")
+            if st.variant == "level-ice-cspm2":
+                pair += " correction cspm2"
             dt = solid_dt(block, m["alpha"], m["beta"], LEVEL_ICE_SPEED, LEVEL_ICE_SPEED)
             info["dt_rule"] = (f"{DT_FACTOR} x the fix's estimate at |v| = max|phi| = "
                                f"{LEVEL_ICE_SPEED} m/s (the slope speed)")
@@ -645,10 +654,10 @@ def plan(quick: bool = True, ranks=(1, 2)) -> list[Config]:
         for st in OPTION_STYLES:
             steps = choose_steps(st, block, target, lo, hi)
             out.append(Config(st, block, 1, steps, max(5, steps // 10), group="options"))
-    steps = choose_steps(LEVEL_ICE_STYLE, LEVEL_ICE, target, lo, hi)
-    for r in ranks:
-        out.append(Config(LEVEL_ICE_STYLE, LEVEL_ICE, r, steps, max(5, steps // 10),
-                          group="level-ice"))
+    for st in LEVEL_ICE_STYLES:
+        steps = choose_steps(st, LEVEL_ICE, target, lo, hi)
+        for r in ranks:
+            out.append(Config(st, LEVEL_ICE, r, steps, max(5, steps // 10), group="level-ice"))
     if not quick:
         el = style_by_name("cspm/solid", "elastic")
         for block in SWEEP_2D:
@@ -850,19 +859,35 @@ def level_ice_estimate(rows: list[dict], details: list[dict]) -> dict:
                        "slope structure, the elastic foundation, output, and any change of "
                        "cost while the ice breaks",
            "by_ranks": {}}
+    est["by_ranks"] = _level_ice_walls(rows, details, "level-ice", steps)
+    # icecspm's own icebreaking case at the paper resolution: cspm2 and the case's dt_factor
+    from .floating import Icebreaking
+    case_factor = Icebreaking().dt_factor
+    case_steps = math.ceil(LEVEL_ICE_SIM_TIME / (dt * case_factor / DT_FACTOR))
+    est["icecspm_case"] = {
+        "case": "the same sheet as `icecspm run icebreaking --resolution paper` runs it: "
+                "correction cspm2, dt_factor " + f"{case_factor:g} (floating.Icebreaking)",
+        "dt_s": dt * case_factor / DT_FACTOR, "steps": case_steps,
+        "by_ranks": _level_ice_walls(rows, details, "level-ice-cspm2", case_steps)}
+    return est
+
+
+def _level_ice_walls(rows: list[dict], details: list[dict], variant: str, steps: int) -> dict:
+    """Wall clock of ``steps`` steps of the level-ice sheet per rank count, from the measured
+    throughput of ``variant`` (ranks without a measurement are left out)."""
+    n = LEVEL_ICE.natoms
+    out = {}
     for r in (1, 2):
-        row = _find(rows, style="cspm/solid", variant="level-ice", ranks=r, natoms=n)
+        row = _find(rows, style="cspm/solid", variant=variant, ranks=r, natoms=n)
         if row is None:
             continue
         rate = row["atom_steps_per_s_per_core"] * r
         wall = n * steps / rate
-        det = _find(details, style="cspm/solid", variant="level-ice", ranks=r, natoms=n) or {}
-        est["by_ranks"][str(r)] = {"atom_steps_per_s": rate, "wall_s": wall,
-                                   "wall_h": wall / 3600.0,
-                                   "wall_s_range": [n * steps / (row["max"] * r),
-                                                    n * steps / (row["min"] * r)],
-                                   "fix_stable_dt_at_start": det.get("fix_stable_dt_at_start")}
-    return est
+        det = _find(details, style="cspm/solid", variant=variant, ranks=r, natoms=n) or {}
+        out[str(r)] = {"atom_steps_per_s": rate, "wall_s": wall, "wall_h": wall / 3600.0,
+                       "wall_s_range": [n * steps / (row["max"] * r), n * steps / (row["min"] * r)],
+                       "fix_stable_dt_at_start": det.get("fix_stable_dt_at_start")}
+    return out
 
 
 def build_record(measured: dict, failures: list[dict], *, quick: bool, repeats: int,
@@ -871,7 +896,7 @@ def build_record(measured: dict, failures: list[dict], *, quick: bool, repeats: 
     """The JSON record: results (exactly :data:`RESULT_KEYS`), details (same keys first),
     ratios, scaling, size sweep, targets, the level-ice estimate, machine and settings."""
     pairs = [_summary(ms) for ms in measured.values()]
-    order = [(s.style, s.variant) for s in STYLES + OPTION_STYLES + (LEVEL_ICE_STYLE,)]
+    order = [(s.style, s.variant) for s in STYLES + OPTION_STYLES + LEVEL_ICE_STYLES]
 
     def rank(p):
         r = p[0]
@@ -883,7 +908,7 @@ def build_record(measured: dict, failures: list[dict], *, quick: bool, repeats: 
     details = [p[1] for p in pairs]
     ours = [r for r in rows if r["style"] == "cspm/solid" and r["variant"] in
             ("elastic", "damage")]
-    our_styles = {s.style for s in STYLES + OPTION_STYLES + (LEVEL_ICE_STYLE,) if s.ours}
+    our_styles = {s.style for s in STYLES + OPTION_STYLES + LEVEL_ICE_STYLES if s.ours}
     peers = [r for r in rows if r["style"] not in our_styles]
     # our water beside LAMMPS's water only (the same deck but the pair style)
     water_pairs = [(o, p) for o in rows if (o["style"], o["variant"]) == ("cspm/water", "water")
@@ -1150,6 +1175,15 @@ def markdown(rec: dict) -> str:
         lo, hi = e["wall_s_range"]
         out.append(f"| {r} | {e['atom_steps_per_s'] / 1e6:.3f} M | {e['wall_h']:.2f} h "
                    f"({e['wall_s'] / 60:.0f} min) | {lo / 3600:.2f}-{hi / 3600:.2f} h |")
+    case = est.get("icecspm_case")
+    if case and case["by_ranks"]:
+        out += ["", f"For comparison, {case['case']}: dt {case['dt_s']:.4g} s, "
+                f"{case['steps']} steps.", "", "| ranks | atom-steps/s | wall | range |",
+                "|---|---|---|---|"]
+        for r, e in sorted(case["by_ranks"].items()):
+            lo, hi = e["wall_s_range"]
+            out.append(f"| {r} | {e['atom_steps_per_s'] / 1e6:.3f} M | {e['wall_h']:.2f} h "
+                       f"({e['wall_s'] / 60:.0f} min) | {lo / 3600:.2f}-{hi / 3600:.2f} h |")
     if rec.get("not_implemented"):
         out += ["", "## Not implemented", ""]
         out += [f"* {x['style']} ({x['variant']}): {x['reason']}" for x in
