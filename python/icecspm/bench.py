@@ -338,32 +338,23 @@ def _deck_body(st: Style, block: Block) -> tuple[list[str], list[str], list[str]
                 f"timestep {_fmt(dt)}"]
         thermo = ["f_solid[4]"]
         atom_style = "sph"
-    elif st.style == "cspm/water":
-        # like-for-like with sph/taitwater below: block, mass, rho0, c0, dt, support 3.6 dx,
-        # viscosity 1, skin, fix sph, comm_modify vel yes
+    elif st.style in ("cspm/water", "sph/taitwater"):
+        # like-for-like, only the pair style differs: block, mass, rho0, c0, dt, support
+        # 3.6 dx, viscosity 1, skin, fix sph, comm_modify vel yes
         rho_w = m["rho_water"]
         c0 = water_c0(block)
         dt = water_dt(block)
+        if st.style == "cspm/water":
+            pair = [f"pair_style cspm/water {_fmt(rho_w)} {_fmt(c0)} {_fmt(h)} viscosity 1.0",
+                    "pair_coeff * *"]
+            info["dt_rule"] = "the time step of the sph/taitwater deck"
+        else:
+            pair = ["pair_style sph/taitwater",
+                    f"pair_coeff * * {_fmt(rho_w)} {_fmt(c0)} 1.0 {_fmt(SUPPORT_OVER_DX * dx)}"]
         pre = ["comm_modify vel yes"]
         body = [f"mass 1 {_fmt(rho_w * vol)}",
                 f"set group all sph/rho {_fmt(rho_w)}",
-                f"pair_style cspm/water {_fmt(rho_w)} {_fmt(c0)} {_fmt(h)} viscosity 1.0",
-                "pair_coeff * *",
-                *_neighbor(block),
-                "fix integrate all sph",
-                f"timestep {_fmt(dt)}"]
-        info["c0"] = c0
-        info["dt_rule"] = "the time step of the sph/taitwater deck"
-        atom_style = "sph"
-    elif st.style == "sph/taitwater":
-        rho_w = m["rho_water"]
-        c0 = water_c0(block)
-        dt = water_dt(block)
-        pre = ["comm_modify vel yes"]
-        body = [f"mass 1 {_fmt(rho_w * vol)}",
-                f"set group all sph/rho {_fmt(rho_w)}",
-                "pair_style sph/taitwater",
-                f"pair_coeff * * {_fmt(rho_w)} {_fmt(c0)} 1.0 {_fmt(SUPPORT_OVER_DX * dx)}",
+                *pair,
                 *_neighbor(block),
                 "fix integrate all sph",
                 f"timestep {_fmt(dt)}"]
