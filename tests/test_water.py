@@ -518,3 +518,55 @@ def test_water_column_height(water_column):
     assert width > WIDTH                          # pressed into the side walls, not away
     assert surface - bottom == pytest.approx(expected, abs=DX / 2)
     assert 0 < -bottom < DX / 2                   # the bottom row sits in the contact layer
+
+
+# ------------------------------------------------------- cspm/solid beside water under hybrid
+HYBRID_DECK = """
+units si
+dimension 2
+boundary f f p
+atom_style sph
+atom_modify map array
+lattice sq 0.1 origin 0.5 0.5 0.0
+region box block 0 40 0 30 -0.5 0.5
+create_box 2 box
+region ice block 10 30 16 19 -0.5 0.5
+create_atoms 1 region ice
+{water_atoms}
+mass 1 9.17
+mass 2 10.25
+set type 1 sph/rho 917.0
+group ice type 1
+{pair}
+fix solid ice cspm/solid
+compute s ice cspm/atom
+compute bonds ice reduce sum c_s[6]
+compute dmax ice reduce max c_s[1]
+thermo_style custom step c_bonds c_dmax
+timestep 2.0e-6
+run 20
+"""
+SOLID = "cspm/solid 0.12 0.1 damage 2.4e6 4.0e6"
+
+
+def test_solid_under_hybrid_keeps_its_bonds_beside_water(tmp_path):
+    """cspm/solid under hybrid/overlay gets a skip list without the water atoms; its bond
+    slots must still be those of the ice alone (same intact-bond count, nothing damaged)."""
+    def bonds(name, water_atoms, pair):
+        d = tmp_path / name
+        d.mkdir()
+        out = _run_lmp(d, HYBRID_DECK.format(water_atoms=water_atoms, pair=pair))
+        rows = [line.split() for line in out.splitlines()
+                if re.match(r"^\s+\d+\s+\S+\s+\S+\s*$", line)]
+        return [(int(r[0]), float(r[1]), float(r[2])) for r in rows]
+
+    alone = bonds("alone", "", f"pair_style {SOLID}\npair_coeff * * 4.0e9 0.3 917.0")
+    water = ("region water block 0 40 0 15 -0.5 0.5\ncreate_atoms 2 region water\n"
+             "set type 2 sph/rho 1025.0\ngroup water type 2\nfix wat water sph")
+    hybrid = bonds("hybrid", water,
+                   f"pair_style hybrid/overlay {SOLID} cspm/water 1025.0 40.0 0.12 "
+                   "cspm/contact 5.0 0.1\npair_coeff 1 1 cspm/solid 4.0e9 0.3 917.0\n"
+                   "pair_coeff 2 2 cspm/water\npair_coeff 1 2 cspm/contact")
+    assert alone and len(alone) == len(hybrid)
+    for (s0, b0, d0), (s1, b1, d1) in zip(alone, hybrid):
+        assert s0 == s1 and b1 == b0 > 0 and d0 == d1 == 0.0

@@ -1511,18 +1511,25 @@ void PairCSPMSolid::rebuild_bond_flags()
   tagint *tag = atom->tag;
   int *type = atom->type;
   const int nlocal = atom->nlocal;
+  // slots for the solid atoms of the list only: under pair_style hybrid the list is a skip
+  // list whose numneigh is set for its own atoms only
+  std::vector<int> slots_of(nlocal, 0);
+  for (int ii = 0; ii < list->inum; ii++) {
+    const int i = list->ilist[ii];
+    if (solid_type[type[i]]) slots_of[i] = list->numneigh[i];
+  }
   bond_offset.assign(nlocal + 1, 0);
   int total = 0;
   for (int i = 0; i < nlocal; i++) {
     bond_offset[i] = total;
-    total += list->numneigh[i];
+    total += slots_of[i];
   }
   bond_offset[nlocal] = total;
   bond_flag.assign(total, 0);
   bond_length.assign(total, 0.0);
   hourglass_cache_valid = false;
   for (int i = 0; i < nlocal; i++) {
-    if (!solid_type[type[i]]) continue;
+    if (slots_of[i] == 0) continue;
     const int *jlist = list->firstneigh[i];
     const int jnum = list->numneigh[i];
     char *slots = bond_flag.data() + bond_offset[i];
