@@ -1081,6 +1081,16 @@ def _f(x, spec=".2f"):
     return "-" if x is None else format(x, spec)
 
 
+def _wall_table(by_ranks: dict) -> list[str]:
+    """Markdown rows of a level-ice wall-clock estimate per rank count."""
+    out = ["| ranks | atom-steps/s | wall | range |", "|---|---|---|---|"]
+    for r, e in sorted(by_ranks.items()):
+        lo, hi = e["wall_s_range"]
+        out.append(f"| {r} | {e['atom_steps_per_s'] / 1e6:.3f} M | {e['wall_h']:.2f} h "
+                   f"({e['wall_s'] / 60:.0f} min) | {lo / 3600:.2f}-{hi / 3600:.2f} h |")
+    return out
+
+
 def markdown(rec: dict) -> str:
     """The record as Markdown tables."""
     out = [f"# icecspm bench ({rec['settings']['mode']}, {rec['settings']['repeats']} repeats)",
@@ -1160,21 +1170,11 @@ def markdown(rec: dict) -> str:
             f"{est['case']}; {est['simulated_time_s']} s simulated. Time step "
             f"{est['dt_s']:.4g} s ({est['dt_rule']}; the fix's estimate at rest is "
             f"{est['fix_stable_dt_at_rest_s']:.4g} s), {est['steps']} steps. Excludes "
-            f"{est['excludes']}.", "", "| ranks | atom-steps/s | wall | range |",
-            "|---|---|---|---|"]
-    for r, e in sorted(est["by_ranks"].items()):
-        lo, hi = e["wall_s_range"]
-        out.append(f"| {r} | {e['atom_steps_per_s'] / 1e6:.3f} M | {e['wall_h']:.2f} h "
-                   f"({e['wall_s'] / 60:.0f} min) | {lo / 3600:.2f}-{hi / 3600:.2f} h |")
+            f"{est['excludes']}.", ""] + _wall_table(est["by_ranks"])
     case = est.get("icecspm_case")
     if case and case["by_ranks"]:
         out += ["", f"For comparison, {case['case']}: dt {case['dt_s']:.4g} s, "
-                f"{case['steps']} steps.", "", "| ranks | atom-steps/s | wall | range |",
-                "|---|---|---|---|"]
-        for r, e in sorted(case["by_ranks"].items()):
-            lo, hi = e["wall_s_range"]
-            out.append(f"| {r} | {e['atom_steps_per_s'] / 1e6:.3f} M | {e['wall_h']:.2f} h "
-                       f"({e['wall_s'] / 60:.0f} min) | {lo / 3600:.2f}-{hi / 3600:.2f} h |")
+                f"{case['steps']} steps.", ""] + _wall_table(case["by_ranks"])
     if rec.get("not_implemented"):
         out += ["", "## Not implemented", ""]
         out += [f"* {x['style']} ({x['variant']}): {x['reason']}" for x in
