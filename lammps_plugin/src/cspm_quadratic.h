@@ -260,28 +260,19 @@ class QuadraticFit {
   double moments_[quadratic_moment_count(3)];
 };
 
-// g = factor R q for a basis q = q(p) already formed; REVERSED: the weight of the pair's other
-// end, factor R q(-p), from the same q (the linear terms change sign)
-template <int DIM, bool REVERSED = false>
-inline void quadratic_weight_of_basis(const double *rows, const double *q, double factor, double g[3])
-{
-  constexpr int n = DIM == 2 ? 5 : 9;
-  g[0] = g[1] = g[2] = 0.0;
-  for (int k = 0; k < DIM; k++) {
-    double sum = 0.0;
-    for (int a = 0; a < n; a++) sum += rows[k * n + a] * (REVERSED && a < DIM ? -q[a] : q[a]);
-    g[k] = factor * sum;
-  }
-}
-
 // gradient weight vector g = (volume W / h) R q(p), R: d x n rows as produced by QuadraticFit
 inline void quadratic_weight(const double *rows, int dimension, const double p[3], double factor,
                              double g[3])
 {
   double q[kMaxQuadraticTerms];
   quadratic_basis(p, dimension, q);
-  if (dimension == 2) quadratic_weight_of_basis<2>(rows, q, factor, g);
-  else quadratic_weight_of_basis<3>(rows, q, factor, g);
+  const int n = quadratic_terms(dimension);
+  g[0] = g[1] = g[2] = 0.0;
+  for (int k = 0; k < dimension; k++) {
+    double sum = 0.0;
+    for (int a = 0; a < n; a++) sum += rows[k * n + a] * q[a];
+    g[k] = factor * sum;
+  }
 }
 
 }    // namespace icecspm

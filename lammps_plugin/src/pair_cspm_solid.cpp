@@ -763,6 +763,7 @@ void PairCSPMSolid::pass_gradients(const double *density, bool advance)
       rows_from_moments<DIM>(sums + static_cast<std::size_t>(i) * stride + Layout::kMoments,
                              quadratic_rows[i]);
     }
+    constexpr int n = DIM == 2 ? 5 : 9;
     for (int ii = 0; ii < inum; ii++) {
       const int i = ilist[ii];
       if (!solid[type[i]]) continue;
@@ -783,19 +784,25 @@ void PairCSPMSolid::pass_gradients(const double *density, bool advance)
         double dv[3] = {vj[0] - vi[0], vj[1] - vi[1], 0.0};
         if (DIM == 3) dv[2] = vj[2] - vi[2];
         const double w_over_h = cached_w[e] * inv_h;
-        double g[3], g_reverse[3];
-        quadratic_weight_of_basis<DIM>(rows_i, q, volume[j] * w_over_h, g);
-        double *cached = cached_g + 2 * DIM * e;
-        for (int a = 0; a < DIM; a++) cached[a] = g[a];
+        double *g = cached_g + 2 * DIM * e;
+        for (int a = 0; a < DIM; a++) {
+          double sum = 0.0;
+          for (int t = 0; t < n; t++) sum += rows_i[a * n + t] * q[t];
+          g[a] = volume[j] * w_over_h * sum;
+        }
         for (int a = 0; a < DIM; a++)
           for (int b = 0; b < DIM; b++) L_i[DIM * a + b] += dv[a] * g[b];
         if (j >= nlocal) continue;    // g_ji of a ghost: in pass 2, from the exchanged rows
-        // g_ji with the rows of j: q(p_ji) = q(-p_ij)
-        quadratic_weight_of_basis<DIM, true>(quadratic_rows[j], q, volume[i] * w_over_h, g_reverse);
-        for (int a = 0; a < DIM; a++) cached[DIM + a] = g_reverse[a];
+        // q(p_ji) = q(-p_ij): the linear terms change sign
+        const double *rows_j = quadratic_rows[j];
         double *L_j = sums + static_cast<std::size_t>(j) * stride + Layout::kL;
+        for (int a = 0; a < DIM; a++) {
+          double sum = 0.0;
+          for (int t = 0; t < n; t++) sum += rows_j[a * n + t] * (t < DIM ? -q[t] : q[t]);
+          g[DIM + a] = volume[i] * w_over_h * sum;
+        }
         for (int a = 0; a < DIM; a++)
-          for (int b = 0; b < DIM; b++) L_j[DIM * a + b] -= dv[a] * g_reverse[b];
+          for (int b = 0; b < DIM; b++) L_j[DIM * a + b] -= dv[a] * g[DIM + b];
       }
       double *sums_L_i = sums + static_cast<std::size_t>(i) * stride + Layout::kL;
       for (int k = 0; k < DIM * DIM; k++) sums_L_i[k] += L_i[k];
