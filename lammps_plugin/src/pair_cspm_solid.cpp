@@ -476,6 +476,8 @@ void PairCSPMSolid::compute(int eflag, int vflag)
     update_hourglass_cache();
   }
 
+  if (pair_candidates.built_for != neighbor->ncalls) build_pair_candidates();
+
   const double *density_for_volume = atom->rho;
   if (!advance) {
     const double *rho_prev = fix->previous_density();
@@ -523,6 +525,7 @@ void PairCSPMSolid::reinitialise_density(const double *density)
   const int dim = domain->dimension;
   const double support_sq = kernel.support_radius() * kernel.support_radius();
   const double w0 = kernel.value(0.0);
+  const bool shepard_only = reinit_method == DensityReinit::SHEPARD;    // no moment matrix M
   const int inum = list->inum;
   int *ilist = list->ilist;
   int *numneigh = list->numneigh;
@@ -552,12 +555,14 @@ void PairCSPMSolid::reinitialise_density(const double *density)
       const double vw = mj / density[j] * w;
       mass_w += mj * w;
       vol_w += vw;
-      const double p[4] = {1.0, d[0], d[1], d[2]};
-      for (int a = 0; a <= dim; a++)
-        for (int b = 0; b <= dim; b++) M[a][b] += vw * p[a] * p[b];
+      if (!shepard_only) {
+        const double p[4] = {1.0, d[0], d[1], d[2]};
+        for (int a = 0; a <= dim; a++)
+          for (int b = 0; b <= dim; b++) M[a][b] += vw * p[a] * p[b];
+      }
     }
     double shepard = mass_w / vol_w;
-    if (reinit_method == DensityReinit::SHEPARD) {
+    if (shepard_only) {
       reinit_density[i] = shepard;
       continue;
     }
@@ -617,6 +622,39 @@ void PairCSPMSolid::reinitialise_density(const double *density)
    pass 1: correction matrix, corrected velocity gradient, rates, XSPH; optionally advance
 ------------------------------------------------------------------------------------------------ */
 
+// the list's pairs that pass 1 evaluates (each once: the owned end of lower index, both owners
+// of a ghost pair), solid at both ends; atoms and types change only with a new list
+void PairCSPMSolid::build_pair_candidates()
+{
+  const int *const type = atom->type;
+  const char *const solid = solid_type.data();
+  const int nlocal = atom->nlocal;
+  const int inum = list->inum;
+  const int *ilist = list->ilist;
+  const int *numneigh = list->numneigh;
+  int **firstneigh = list->firstneigh;
+  PairCandidates &pc = pair_candidates;
+  pc.begin.assign(inum + 1, 0);
+  pc.j.clear();
+  pc.slot.clear();
+  for (int ii = 0; ii < inum; ii++) {
+    const int i = ilist[ii];
+    pc.begin[ii] = static_cast<int>(pc.j.size());
+    if (!solid[type[i]]) continue;
+    const int *jlist = firstneigh[i];
+    const int jnum = numneigh[i];
+    for (int jj = 0; jj < jnum; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      if (j < nlocal && j < i) continue;
+      if (!solid[type[j]]) continue;
+      pc.j.push_back(j);
+      pc.slot.push_back(jj);
+    }
+  }
+  pc.begin[inum] = static_cast<int>(pc.j.size());
+  pc.built_for = neighbor->ncalls;
+}
+
 // DIM = 2: the z components of positions and velocities are not read (a 2D run keeps them 0);
 // SECOND_ORDER: correction cspm2 (else cspm or none: the first-order loop carries no fit)
 template <int DIM, bool SECOND_ORDER>
@@ -634,8 +672,6 @@ void PairCSPMSolid::pass_gradients(const double *density, bool advance)
   const double inv_h = 1.0 / kernel.smoothing_length();
   const int inum = list->inum;
   const int *ilist = list->ilist;
-  const int *numneigh = list->numneigh;
-  int **firstneigh = list->firstneigh;
   const char *const solid = solid_type.data();
   // members copied to locals: the stores into the kernel cache could otherwise alias them
   const QuinticKernel kern = kernel;
@@ -657,8 +693,10 @@ void PairCSPMSolid::pass_gradients(const double *density, bool advance)
 
   kernels_begin.assign(nlocal, 0);
   kernels_end.assign(nlocal, 0);
-  std::size_t slots = 0;
-  for (int ii = 0; ii < inum; ii++) slots += numneigh[ilist[ii]];
+  const int *const candidate_begin = pair_candidates.begin.data();
+  const int *const candidate_j = pair_candidates.j.data();
+  const int *const candidate_slot = pair_candidates.slot.data();
+  const std::size_t slots = pair_candidates.j.size();
   neighbour_kernels.grow(slots);
   if (SECOND_ORDER) neighbour_kernels.grow_gradient_weights(slots, 2 * DIM);
   double *const cached_g = SECOND_ORDER ? neighbour_kernels.gradient_weight.data() : nullptr;
@@ -682,21 +720,17 @@ void PairCSPMSolid::pass_gradients(const double *density, bool advance)
     const double rho_i = density[i];
     const double *xi = x0 + 3 * i;
     const double *vi = vest0 + 3 * i;
-    const int *jlist = firstneigh[i];
-    const int jnum = numneigh[i];
     const char *bonded = bond_slots(i);
     // each pair once: owned neighbours of higher index (the pair's other visit is skipped) and
-    // ghosts (whose owner visits the pair from its side)
-    for (int jj = 0; jj < jnum; jj++) {
-      const int j = jlist[jj] & NEIGHMASK;
-      if (j < nlocal && j < i) continue;
-      if (!solid[type[j]]) continue;
+    // ghosts (whose owner visits the pair from its side): build_pair_candidates
+    for (int c = candidate_begin[ii]; c < candidate_begin[ii + 1]; c++) {
+      const int j = candidate_j[c];
       const double *xj = x0 + 3 * j;
       double rsq = (xi[0] - xj[0]) * (xi[0] - xj[0]) + (xi[1] - xj[1]) * (xi[1] - xj[1]);
       if (DIM == 3) rsq += (xi[2] - xj[2]) * (xi[2] - xj[2]);
       if (rsq >= support_sq || rsq == 0.0) continue;
       cached_j[cached] = j;
-      cached_slot[cached] = jj;
+      cached_slot[cached] = candidate_slot[c];
       cached_r[cached] = std::sqrt(rsq);
       cached++;
     }
@@ -1004,6 +1038,7 @@ void PairCSPMSolid::pass_forces(bool advance)
     // force on i: mi * acc + contact (acc per unit mass of i)
     double acc[3] = {0.0, 0.0, 0.0};
     double contact[3] = {0.0, 0.0, 0.0};
+    double phi_max_i = 0.0;    // in a register: the stores into f[j] could otherwise alias it
     char *bonded = damage_on ? bond_flag.data() + bond_offset[i] : nullptr;
     const double *r0 = damage_on ? bond_length.data() + bond_offset[i] : nullptr;
     const bool i_broken = damage_on && damage[i] >= broken_damage;
@@ -1085,7 +1120,7 @@ void PairCSPMSolid::pass_forces(bool advance)
               const double visc = (-visc_alpha * c_mean * phi + visc_beta * phi * phi) / (0.5 * (rho_i + rho[j]));
               const double mj = mass[j];
               for (int k = 0; k < DIM; k++) pair_acc[k] = -mj * visc * grad[k];
-              if (-phi > phi_max[i]) phi_max[i] = -phi;
+              if (-phi > phi_max_i) phi_max_i = -phi;
               if (j_owned && -phi > phi_max[j]) phi_max[j] = -phi;
             }
           }
@@ -1183,7 +1218,7 @@ void PairCSPMSolid::pass_forces(bool advance)
           T[XX] -= visc;
           T[YY] -= visc;
           T[ZZ] -= visc;
-          if (-phi > phi_max[i]) phi_max[i] = -phi;
+          if (-phi > phi_max_i) phi_max_i = -phi;
           if (j_owned && -phi > phi_max[j]) phi_max[j] = -phi;
         }
         if (art_pair) {
@@ -1210,6 +1245,7 @@ void PairCSPMSolid::pass_forces(bool advance)
         for (int k = 0; k < DIM; k++) f[j][k] -= mi * pair_acc[k];
     }
     for (int k = 0; k < DIM; k++) f[i][k] += mi * acc[k] + contact[k];
+    if (phi_max_i > phi_max[i]) phi_max[i] = phi_max_i;
   }
 
   // the hourglass penalty on the bonds left after this step's breaks

@@ -196,6 +196,17 @@ class PairCSPMSolid : public LAMMPS_NS::Pair {
     }
   };
   NeighbourKernels neighbour_kernels;
+  // the pairs pass 1 may cache, per neighbour-list build: of each solid owned atom (in ilist
+  // order) its solid neighbours that are ghosts or owned with a higher index, with their slots
+  // in its list; the distance test is left to each step (build_pair_candidates)
+  struct PairCandidates {
+    LAMMPS_NS::bigint built_for = -1;    // neighbor->ncalls of the list they were built from
+    std::vector<int> begin;    // per ilist position, inum + 1 entries
+    std::vector<int> j;
+    std::vector<int> slot;
+  };
+  PairCandidates pair_candidates;
+  void build_pair_candidates();
   // sums of pass 1 per owned atom, filled from both ends of each pair (pass_gradients): first
   // order A_i (6, packed) and B_i (DIM x DIM), second order the packed moments M_i
   // (cspm_quadratic.h) and L_i (DIM x DIM); then the XSPH sum (DIM)
