@@ -89,3 +89,29 @@ def test_sheet_at_rest_is_in_equilibrium(plugin, cls, tmp_path, monkeypatch):
     assert weight > 0.0
     assert abs(net) < 1e-12 * weight
     assert vent == 0.0
+
+
+def test_jitter_moves_the_ice_only_and_is_seeded():
+    """An ensemble member: the ice off the lattice by at most jitter x dx in the plane, the
+    structure untouched, the same offsets for the same seed, others for another."""
+    base = Icebreaking().particles()
+    member = Icebreaking(jitter=1e-6, seed=3).particles()
+    ice = base.types != 2
+    shift = member.x - base.x
+    assert np.all(np.abs(shift[ice, :2]) <= 1e-6 * Icebreaking().dx)
+    assert np.any(shift[ice, :2] != 0.0)
+    assert np.all(shift[~ice] == 0.0) and np.all(shift[:, 2] == 0.0)
+    assert np.array_equal(Icebreaking(jitter=1e-6, seed=3).particles().x, member.x)
+    assert not np.array_equal(Icebreaking(jitter=1e-6, seed=4).particles().x, member.x)
+    with pytest.raises(IcecspmError, match="jitter"):
+        Icebreaking(jitter=0.1)
+
+
+def test_median_of_run_means():
+    from icecspm.validate_floating import median_of_run_means
+    # one run with an extra far crack does not move the median
+    assert median_of_run_means([7.0, 7.0, 7.0, 7.0, 10.9]) == 7.0
+    # a run without a crack ranks lowest; a median on such runs is no length
+    assert median_of_run_means([None, 7.0, 9.0]) == 7.0
+    assert median_of_run_means([None, None, 9.0]) is None
+    assert median_of_run_means([]) is None

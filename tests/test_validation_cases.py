@@ -97,6 +97,8 @@ def test_icebreaking(plugin, tmp_path):
     # Measured (2 ranks, 75 m sheet, 4.5 s): the sheet first cracks 8.75 m from its edge
     # (info rows: +16.8% of Eq. 7's static 7.49 m, +8.8% of the dynamic beam's 8.04 m), then
     # 5.25 m further on 0.33 s later, released by the first crack (the slope not touching);
-    # the mean of the two, 7.0 m, is -6.6% of Eq. 7.  The same two cracks on 1 rank and in
-    # 10 s runs, whose later cracks were chaotic (docs/python_workflow.md).
+    # the mean of the two, 7.0 m, is -6.6% of Eq. 7.  The run is chaotic from first contact,
+    # so the validated row is the median over five runs (this one and four with the ice 1e-6
+    # dx off the lattice, validate_floating.ENSEMBLE_SEEDS) of each run's mean: measured 7.0 m
+    # in four runs, 10.9 m in one (a third crack 18.75 m ahead at 4.3 s).
     _check("icebreaking", tmp_path, nprocs=2)

@@ -456,6 +456,8 @@ class Icebreaking(FloatingSheet):
     """
 
     NAME: ClassVar[str] = "icebreaking"
+    #: the validated row of one run (validate_icebreaking pools it over an ensemble)
+    MEAN_LENGTH_ROW: ClassVar[str] = "mean breaking length over the cracks [m]"
     #: 2 the structure, 3 the clamp, 4 the ice of the absorbing zone
     UNBREAKABLE_TYPES: ClassVar[tuple[int, ...]] = (2, 3, 4)
     RESOLUTION_DEFAULTS: ClassVar[dict] = {
@@ -524,6 +526,11 @@ class Icebreaking(FloatingSheet):
                              "the run", lo=0.0, hi=1.0, lo_open=True)
     out_every: int = param(20, "numerical choice: force history = means over blocks of 20 "
                            "steps (the contact force chatters from step to step)", lo=1)
+    jitter: float = param(0.0, "numerical choice: 0 = the exact lattice; > 0 moves each ice "
+                          "particle by a uniform random offset of up to jitter x dx in the "
+                          "plane (an ensemble member: the run is chaotic after first contact, "
+                          "validate_icebreaking pools the cracks of several)", lo=0.0, hi=1e-3)
+    seed: int = param(1, "numerical choice: RNG seed of the jitter", lo=0)
 
     def check(self):
         super().check()
@@ -623,6 +630,11 @@ class Icebreaking(FloatingSheet):
     def particles(self) -> ParticleSet:
         sheet = self.sheet_positions()
         ids = self.sheet_ids(sheet)
+        if self.jitter > 0.0:
+            offset = np.random.default_rng(self.seed).uniform(
+                -self.jitter * self.dx, self.jitter * self.dx, size=sheet.shape)
+            offset[:, 2] = 0.0
+            sheet = sheet + offset
         # 1 ice, 3 the clamp (not integrated), 4 the ice of the absorbing zone: unbreakable (a
         # numerical boundary region; measured: compression waves cracked it at the clamp)
         types = np.where(sheet[:, 0] >= self.zone_bounds[0], 4, 1)
@@ -806,7 +818,7 @@ class Icebreaking(FloatingSheet):
         rows = [Row(self.NAME, "cracks of the sheet", len(cracks.events), None,
                     f"{frames_src}: {len(cracks.at_structure)} with the slope touching it, "
                     f"{len(cracks.ahead)} ahead of it", 0.0, res, kind="info"),
-                Row(self.NAME, "mean breaking length over the cracks [m]", mean,
+                Row(self.NAME, self.MEAN_LENGTH_ROW, mean,
                     beam.breaking_length, eq7, 0.10, res),
                 Row(self.NAME, "first crack: breaking length vs Eq. 7 [m]", first_length,
                     beam.breaking_length, eq7, 0.0, res, kind="info"),

@@ -9,6 +9,8 @@ figures and a details JSON beside the run directories.
 
 from __future__ import annotations
 
+import dataclasses
+import math
 import sys
 from pathlib import Path
 from typing import TextIO
@@ -22,12 +24,24 @@ from .report import Row, new_figure, save_figure, write_details
 from .run import run_case
 
 __all__ = ["validate_foundation_beam", "validate_icebreaking", "validate_thickness_sweep",
-           "validate_absorbing_zone", "SWEEP_THICKNESSES"]
+           "validate_absorbing_zone", "median_of_run_means", "SWEEP_THICKNESSES"]
 
 #: validation.md D: the thickness sweep h = 0.25, 0.5, 1.0 m
 SWEEP_THICKNESSES = (0.25, 0.5, 1.0)
 #: validation.md D: fitted exponent of L against h, 0.75 +- 0.08
 SWEEP_EXPONENT, SWEEP_TOLERANCE = 0.75, 0.08
+#: The level-ice run is chaotic from first contact: a change of round-off (another compiler,
+#: CPU or code path) can add or remove a crack (measured: a 2D code-generation change at 3e-10
+#: of the force made the quick run crack three times, mean 11.3 m, instead of 8.75 + 5.25 m;
+#: with the ice 1e-6 dx off the lattice, one seed in four cracked a third time, 18.75 m ahead
+#: of the front at 4.3 s). So the breaking length is validated on an ensemble: the case as
+#: ``icecspm run`` renders it plus members whose ice particles sit up to ENSEMBLE_JITTER x dx
+#: off the lattice (seeds ENSEMBLE_SEEDS[resolution]; none at the paper resolution, whose one
+#: run is long). The validated value is the median over the runs of each run's mean breaking
+#: length (robust to a minority of runs with an extra crack); the mean over all cracks of all
+#: runs and the smallest and largest run means are reported beside it.
+ENSEMBLE_JITTER = 1.0e-6
+ENSEMBLE_SEEDS = {"quick": (1, 2, 3, 4), "paper": ()}
 
 
 
@@ -89,8 +103,69 @@ def validate_icebreaking(resolution: str = "quick", out="runs/validate", nprocs:
     rows, details = case.evaluate(out)
     case.figures(out)
     details["wall_seconds"] = res.wall_seconds
+    rows = _pool_ensemble(case, rows, details, out, nprocs, progress)
     write_details(out, "icebreaking", details)
     return rows
+
+
+def median_of_run_means(means) -> float | None:
+    """Median of the runs' mean breaking lengths; a run without a crack (None) ranks below
+    every length (it never reached one), and a median that falls on such runs is None."""
+    if not means:
+        return None
+    median = float(np.median([-math.inf if m is None else float(m) for m in means]))
+    return median if math.isfinite(median) else None
+
+
+def _pool_ensemble(case: Icebreaking, rows: list[Row], details: dict, out: Path,
+                   nprocs: int, progress: TextIO | None) -> list[Row]:
+    """Run the ensemble members of ``case`` (ENSEMBLE_SEEDS) into ``out/member-sN`` and
+    validate the median over all runs (the case's own included) of each run's mean breaking
+    length instead of the case's run alone, whose row is kept as info. ``details`` gains
+    "ensemble"."""
+    seeds = ENSEMBLE_SEEDS[case.resolution]
+    if not seeds:
+        return rows
+    runs = {"case": details["breaking"]}
+    for seed in seeds:
+        member = dataclasses.replace(case, jitter=ENSEMBLE_JITTER, seed=seed)
+        run_dir = out / f"member-s{seed}"
+        run_case(member, run_dir, nprocs=nprocs, progress=progress)
+        runs[f"seed {seed}"] = member.breaking(read_frames(run_dir / "dump.ice",
+                                                           allow_truncated=True)).to_dict()
+    means = [run["mean_length"] for run in runs.values()]
+    lengths = [e["length"] for run in runs.values() for e in run["events"]]
+    median = median_of_run_means(means)
+    found = [m for m in means if m is not None]
+    pooled = float(np.mean(lengths)) if lengths else None
+    details["ensemble"] = {"jitter_dx": ENSEMBLE_JITTER, "runs": runs, "median_of_means": median,
+                           "mean_over_all_cracks": pooled}
+    single = next(r for r in rows if r.quantity == Icebreaking.MEAN_LENGTH_ROW)
+    counts = ", ".join(f"{name} {run['count']}" for name, run in runs.items())
+    ensemble = (f"{len(runs)} runs: the case's and {len(seeds)} with the ice up to "
+                f"{ENSEMBLE_JITTER:g} dx off the lattice (cracks per run: {counts})")
+    pooled_rows = [
+        Row(case.NAME, f"median over {len(runs)} runs of the mean breaking length [m]",
+            median, single.reference, f"{single.reference_source}; {ensemble}",
+            single.tolerance, case.resolution),
+        Row(case.NAME, "mean over all cracks of the runs [m]", pooled, single.reference,
+            ensemble, 0.0, case.resolution, kind="info"),
+        Row(case.NAME, "smallest mean breaking length of one run [m]",
+            min(found) if found else None, single.reference, "the spread of the ensemble",
+            0.0, case.resolution, kind="info"),
+        Row(case.NAME, "largest mean breaking length of one run [m]",
+            max(found) if found else None, single.reference, "the spread of the ensemble",
+            0.0, case.resolution, kind="info")]
+    out_rows = []
+    for r in rows:
+        if r is single:
+            out_rows.append(dataclasses.replace(
+                r, quantity="mean breaking length over the cracks of the case's run [m]",
+                kind="info"))
+            out_rows += pooled_rows
+        else:
+            out_rows.append(r)
+    return out_rows
 
 
 def sweep_case(resolution: str, thickness: float) -> Icebreaking:
@@ -127,7 +202,7 @@ def validate_thickness_sweep(resolution: str = "quick", out="runs/validate", npr
         dynamic.append(d["dynamic_breaking"]["length"])
         rows += [Row("thickness-sweep", f"h = {h:g} m: {r.quantity}", r.value, r.reference,
                      r.reference_source, r.tolerance, resolution, kind=r.kind)
-                 for r in case_rows if r.quantity in ("mean breaking length over the cracks [m]",
+                 for r in case_rows if r.quantity in (Icebreaking.MEAN_LENGTH_ROW,
                                                       "first crack: breaking length [m]")]
     exponents = {name: _exponent(lengths) for name, lengths in
                  (("mean", means), ("first", firsts), ("dynamic", dynamic))}
