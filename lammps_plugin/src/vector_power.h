@@ -140,9 +140,21 @@ inline double power_of_nonnegative(double f, double n)
   return power_of_nonnegative(f, n, PowerBounds(n));
 }
 
+// Where the CPU has 512-bit vectors, the loop below is worth running on them (measured: its
+// share of the level-ice run 8.7% -> 6.3%, the run 2.7% faster), though not the pair loops (the whole plugin built
+// for 512-bit vectors ran no faster), so the width is asked for this function alone (not
+// inlined: GCC drops the width of a function inlined into a caller without it).
+#if defined(__GNUC__) && !defined(__clang__)
+#define ICECSPM_WIDE_VECTORS __attribute__((target("prefer-vector-width=512"), noinline))
+#elif defined(__clang__)
+#define ICECSPM_WIDE_VECTORS __attribute__((min_vector_width(512), noinline))
+#else
+#define ICECSPM_WIDE_VECTORS
+#endif
+
 // out[k] = (scale base[k])^n for k < count (scale base[k] >= 0, n > 0); the loop vectorises
-inline void scaled_powers(int count, const double *__restrict base, double scale, double n,
-                          double *__restrict out)
+ICECSPM_WIDE_VECTORS inline void scaled_powers(int count, const double *__restrict base,
+                                               double scale, double n, double *__restrict out)
 {
   const PowerBounds bounds(n);
   for (int k = 0; k < count; k++) out[k] = power_of_nonnegative(scale * base[k], n, bounds);

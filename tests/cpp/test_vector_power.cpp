@@ -110,7 +110,7 @@ static void test_run()
 {
   std::mt19937_64 rng(14);
   std::uniform_real_distribution<double> w(0.0, 2.0);
-  for (int count : {0, 1, 3, 7, 8, 33, 101}) {
+  for (int count : {0, 1, 3, 7, 8, 31, 32, 33, 64, 101, 1000}) {
     std::vector<double> base(count), out(count, -1.0);
     for (auto &b : base) b = w(rng);
     if (count > 2) base[1] = 0.0;
