@@ -386,7 +386,10 @@ void PairCSPMSolid::init_style()
     critical_stretch = stretch_given > 0.0 ? stretch_given : 2.0 * drucker_prager.tensile_strength / stiffest;
   }
   neighbor->add_request(this, NeighConst::REQ_FULL);
-  hourglass_cache_valid = false;    // settings, masses or types may have changed since the last run
+  // settings, masses or types may have changed since the last run, and neighbor->ncalls, which
+  // keys both caches, restarts from 0 with every run
+  hourglass_cache_valid = false;
+  pair_candidates.built_for = -1;
 }
 
 double PairCSPMSolid::init_one(int i, int j)

@@ -200,7 +200,7 @@ class PairCSPMSolid : public LAMMPS_NS::Pair {
   // order) its solid neighbours that are ghosts or owned with a higher index, with their slots
   // in its list; the distance test is left to each step (build_pair_candidates)
   struct PairCandidates {
-    LAMMPS_NS::bigint built_for = -1;    // neighbor->ncalls of the list they were built from
+    LAMMPS_NS::bigint built_for = -1;    // neighbor->ncalls of their list (-1 after init_style)
     std::vector<int> begin;    // per ilist position, inum + 1 entries
     std::vector<int> j;
     std::vector<int> slot;
