@@ -203,7 +203,7 @@ def validate_thickness_sweep(resolution: str = "quick", out="runs/validate", npr
         rows += [Row("thickness-sweep", f"h = {h:g} m: {r.quantity}", r.value, r.reference,
                      r.reference_source, r.tolerance, resolution, kind=r.kind)
                  for r in case_rows if r.quantity in (Icebreaking.MEAN_LENGTH_ROW,
-                                                      "first crack: breaking length [m]")]
+                                                      "first crack: breaking length vs Eq. 7 [m]")]
     exponents = {name: _exponent(lengths) for name, lengths in
                  (("mean", means), ("first", firsts), ("dynamic", dynamic))}
     details["exponent"] = exponents["mean"]
