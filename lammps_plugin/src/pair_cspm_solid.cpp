@@ -1946,6 +1946,8 @@ double PairCSPMSolid::memory_usage()
   bytes += static_cast<double>(nk.j.capacity() + nk.slot.capacity()) * sizeof(int) +
       static_cast<double>(nk.r.capacity() + nk.w.capacity() + nk.dw_over_r.capacity() +
                           nk.gradient_weight.capacity() + nk.artstress_power.capacity()) * sizeof(double);
+  bytes += static_cast<double>(pair_candidates.begin.capacity() + pair_candidates.j.capacity() +
+                               pair_candidates.slot.capacity()) * sizeof(int);
   bytes += static_cast<double>(kernels_begin.capacity() + kernels_end.capacity() +
                                bond_offset.capacity() + hourglass_begin.capacity() +
                                hourglass_end.capacity()) * sizeof(int);
