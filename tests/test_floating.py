@@ -115,3 +115,42 @@ def test_median_of_run_means():
     assert median_of_run_means([None, 7.0, 9.0]) == 7.0
     assert median_of_run_means([None, None, 9.0]) is None
     assert median_of_run_means([]) is None
+
+
+def test_thickness_sweep_fits_the_ensemble_medians(monkeypatch, tmp_path):
+    """The sweep's exponent comes from each thickness's validated (median) breaking length:
+    runs whose mean follows L = 7.49 h^(3/4), one member at h = 0.25 with an extra far crack
+    (twice the length), must give 0.75 (the pooled or the case's mean would not be robust)."""
+    from types import SimpleNamespace
+
+    from icecspm import validate_floating as vf
+    from icecspm.report import Row
+    from icecspm.reduce import BreakingEvent, BreakingSummary
+
+    def length(case):
+        return 7.49 * case.thickness ** 0.75
+
+    def fake_evaluate(case, run_dir):
+        L = length(case)
+        rows = [Row(case.NAME, Icebreaking.MEAN_LENGTH_ROW, L, L, "Eq. 7", 0.1, "quick"),
+                Row(case.NAME, "first crack: breaking length vs Eq. 7 [m]", L, L, "Eq. 7", 0.0,
+                    "quick", kind="info")]
+        event = {"time": 1.0, "front_before": 0.0, "front_after": L, "length": L,
+                 "at_structure": True}
+        return rows, {"breaking": {"mean_length": L, "count": 1, "events": [event]},
+                      "dynamic_breaking": {"length": L}}
+
+    def fake_breaking(case, frames):
+        L = length(case) * (2.0 if (case.seed == 4 and case.thickness == 0.25) else 1.0)
+        return BreakingSummary(events=(BreakingEvent(1.0, 0.0, L, True),))
+
+    monkeypatch.setattr(vf, "run_case", lambda *a, **k: SimpleNamespace(wall_seconds=0.0))
+    monkeypatch.setattr(vf, "read_frames", lambda *a, **k: None)
+    monkeypatch.setattr(vf, "write_details", lambda *a, **k: None)
+    monkeypatch.setattr(Icebreaking, "evaluate", fake_evaluate)
+    monkeypatch.setattr(Icebreaking, "breaking", fake_breaking)
+    rows = vf.validate_thickness_sweep("quick", out=tmp_path, progress=None)
+    exponent = next(r for r in rows if r.quantity.startswith("exponent p of L"))
+    assert exponent.value == pytest.approx(0.75, abs=1e-12)
+    medians = [r for r in rows if "median over 5 runs" in r.quantity]
+    assert len(medians) == 3 and all(r.kind == "rel" for r in medians)

@@ -103,7 +103,7 @@ def validate_icebreaking(resolution: str = "quick", out="runs/validate", nprocs:
     rows, details = case.evaluate(out)
     case.figures(out)
     details["wall_seconds"] = res.wall_seconds
-    rows = _pool_ensemble(case, rows, details, out, nprocs, progress)
+    rows, _ = _pool_ensemble(case, rows, details, out, nprocs, progress)
     write_details(out, "icebreaking", details)
     return rows
 
@@ -118,14 +118,16 @@ def median_of_run_means(means) -> float | None:
 
 
 def _pool_ensemble(case: Icebreaking, rows: list[Row], details: dict, out: Path,
-                   nprocs: int, progress: TextIO | None) -> list[Row]:
+                   nprocs: int, progress: TextIO | None) -> tuple[list[Row], Row]:
     """Run the ensemble members of ``case`` (ENSEMBLE_SEEDS) into ``out/member-sN`` and
     validate the median over all runs (the case's own included) of each run's mean breaking
     length instead of the case's run alone, whose row is kept as info. ``details`` gains
-    "ensemble"."""
+    "ensemble". Returns the rows and the validated breaking-length row (the case's own
+    without an ensemble)."""
+    single = next(r for r in rows if r.quantity == Icebreaking.MEAN_LENGTH_ROW)
     seeds = ENSEMBLE_SEEDS[case.resolution]
     if not seeds:
-        return rows
+        return rows, single
     runs = {"case": details["breaking"]}
     for seed in seeds:
         member = dataclasses.replace(case, jitter=ENSEMBLE_JITTER, seed=seed)
@@ -140,7 +142,6 @@ def _pool_ensemble(case: Icebreaking, rows: list[Row], details: dict, out: Path,
     pooled = float(np.mean(lengths)) if lengths else None
     details["ensemble"] = {"jitter_dx": ENSEMBLE_JITTER, "runs": runs, "median_of_means": median,
                            "mean_over_all_cracks": pooled}
-    single = next(r for r in rows if r.quantity == Icebreaking.MEAN_LENGTH_ROW)
     counts = ", ".join(f"{name} {run['count']}" for name, run in runs.items())
     ensemble = (f"{len(runs)} runs: the case's and {len(seeds)} with the ice up to "
                 f"{ENSEMBLE_JITTER:g} dx off the lattice (cracks per run: {counts})")
@@ -165,7 +166,7 @@ def _pool_ensemble(case: Icebreaking, rows: list[Row], details: dict, out: Path,
             out_rows += pooled_rows
         else:
             out_rows.append(r)
-    return out_rows
+    return out_rows, pooled_rows[0]
 
 
 def sweep_case(resolution: str, thickness: float) -> Icebreaking:
@@ -181,9 +182,11 @@ def sweep_case(resolution: str, thickness: float) -> Icebreaking:
 
 def validate_thickness_sweep(resolution: str = "quick", out="runs/validate", nprocs: int = 1,
                              progress: TextIO | None = sys.stderr) -> list[Row]:
-    """validation.md D: mean breaking length over the cracks of the sheet at h = 0.25, 0.5,
-    1.0 m; the exponent p of the least-squares fit L = c h^p against Eq. 7's 3/4 (0.75 +-
-    0.08); beside it, the exponents of the first crack and of the dynamic beam's first crack
+    """validation.md D: the breaking length of the sheet at h = 0.25, 0.5, 1.0 m (at each h
+    the validated value of validate_icebreaking: the median over the ensemble of the runs'
+    mean breaking lengths at the quick resolution, the run's mean at the paper one); the
+    exponent p of the least-squares fit L = c h^p against Eq. 7's 3/4 (0.75 +- 0.08); beside
+    it, the exponents of the case's first crack and of the dynamic beam's first crack
     (analytic.dynamic_breaking, the same loading)."""
     out = Path(out) / "thickness-sweep"
     details: dict = {}
@@ -195,20 +198,22 @@ def validate_thickness_sweep(resolution: str = "quick", out="runs/validate", npr
         res = run_case(case, run_dir, nprocs=nprocs, progress=progress)
         case_rows, d = case.evaluate(run_dir)
         d["wall_seconds"] = res.wall_seconds
+        case_rows, validated = _pool_ensemble(case, case_rows, d, run_dir, nprocs, progress)
         details[f"h={h:g}"] = d
         events = d["breaking"]["events"]
-        means.append(d["breaking"]["mean_length"])
+        means.append(validated.value)
         firsts.append(events[0]["length"] if events else None)
         dynamic.append(d["dynamic_breaking"]["length"])
-        rows += [Row("thickness-sweep", f"h = {h:g} m: {r.quantity}", r.value, r.reference,
-                     r.reference_source, r.tolerance, resolution, kind=r.kind)
-                 for r in case_rows if r.quantity in (Icebreaking.MEAN_LENGTH_ROW,
-                                                      "first crack: breaking length vs Eq. 7 [m]")]
+        first_row = next(r for r in case_rows
+                         if r.quantity == "first crack: breaking length vs Eq. 7 [m]")
+        rows += [dataclasses.replace(r, case="thickness-sweep", quantity=f"h = {h:g} m: "
+                                     f"{r.quantity}", resolution=resolution)
+                 for r in (validated, first_row)]
     exponents = {name: _exponent(lengths) for name, lengths in
                  (("mean", means), ("first", firsts), ("dynamic", dynamic))}
     details["exponent"] = exponents["mean"]
     details["exponents"] = exponents
-    rows += [Row("thickness-sweep", "exponent p of L = c h^p (mean breaking length)",
+    rows += [Row("thickness-sweep", "exponent p of L = c h^p (breaking length)",
                  exponents["mean"], SWEEP_EXPONENT, "Eq. 7: L ~ (E h^3/k)^(1/4) ~ h^(3/4) "
                  "(validation.md D: 0.75 +- 0.08)", SWEEP_TOLERANCE / SWEEP_EXPONENT,
                  resolution),
