@@ -37,7 +37,7 @@ def run_deck(pair=PAIR, coeff=COEFF, fix=FIX, timestep="5e-7", dimension=2,
         lmp.commands_string(BLOCK_2D.format(dimension=dimension, atom_style=atom_style,
                                             lattice='sq' if dimension == 2 else 'sc',
                                             set_rho=set_rho))
-        for line in (pair, coeff, fix, f"timestep {timestep}", run):
+        for line in (pair, coeff, fix, f"timestep {timestep}", *run.split("\n")):
             if line:
                 lmp.command(line)
     finally:
@@ -145,6 +145,14 @@ def test_timestep_above_stable_estimate():
     # viscous step 0.012 / (2423 + 0.6 * 1907) = 3.36e-6 s)
     expect_error(r"timestep 1.3e-06 s exceeds the stable estimate 1.238\d*e-06 s at step 0",
                  timestep="1.3e-6")
+
+
+def test_timestep_error_names_the_atom_that_sets_it():
+    # one atom thrown at 3000 m/s: its Courant step 0.25 * 0.012 / (2423 + 3000) = 5.53e-7 s
+    # is below the 1e-6 s time step; the message names it and its speed
+    expect_error(r"stable estimate 5.53\d*e-07 s at step 0 \(setup\), set by atom 7 "
+                 r"\(\|v\| = 3000 m/s, max\|phi_ij\| = 0 m/s\)",
+                 timestep="1e-6", run="velocity all set 0 0 0\nset atom 7 vx 3000\nrun 1")
 
 
 def test_friction_range():

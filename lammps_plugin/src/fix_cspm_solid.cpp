@@ -226,11 +226,23 @@ void FixCSPMSolid::check_state(const char *where)
                "({}); the run is unstable (check the time step, the viscosity and the boundary set-up)",
                kStyle, static_cast<bigint>(global[1]), update->ntimestep, where);
   const double dt_stable = global[0];
-  if (update->dt > dt_stable * (1.0 + 1.0e-12))
-    error->all(FLERR, "{}: timestep {} s exceeds the stable estimate {} s at step {} ({}); "
-               "the estimate is min_i min(cfl h/(c_p + |v_i|), h/(c_p + 0.6(alpha c0 + beta max|phi_ij|))) "
-               "with cfl = {}: use timestep <= {}, or change cfl or the viscosity",
-               kStyle, update->dt, dt_stable, update->ntimestep, where, cfl_number, dt_stable);
+  if (update->dt > dt_stable * (1.0 + 1.0e-12)) {
+    // on the way to the error only: the atom that sets the estimate, from the rank that has it
+    struct {
+      double value;
+      int rank;
+    } mine = {local[0], comm->me}, lowest = {0.0, 0};
+    MPI_Allreduce(&mine, &lowest, 1, MPI_DOUBLE_INT, MPI_MINLOC, world);
+    const auto &limit = pair->local_step_limit();
+    double culprit[3] = {static_cast<double>(limit.tag), limit.speed, limit.phi_max};
+    MPI_Bcast(culprit, 3, MPI_DOUBLE, lowest.rank, world);
+    error->all(FLERR, "{}: timestep {} s exceeds the stable estimate {} s at step {} ({}), set by atom "
+               "{} (|v| = {} m/s, max|phi_ij| = {} m/s); the estimate is min_i min(cfl h/(c_p + |v_i|), "
+               "h/(c_p + 0.6(alpha c0 + beta max|phi_ij|))) with cfl = {}: use timestep <= {}, or change cfl "
+               "or the viscosity",
+               kStyle, update->dt, dt_stable, update->ntimestep, where,
+               static_cast<bigint>(culprit[0]), culprit[1], culprit[2], cfl_number, dt_stable);
+  }
 }
 
 double FixCSPMSolid::stable_timestep()

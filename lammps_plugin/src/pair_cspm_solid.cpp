@@ -1265,6 +1265,7 @@ void PairCSPMSolid::pass_forces(bool advance)
   // physics.md §3.8: the Courant step C h/(c_p + |v|) and Monaghan's viscous step
   // h/(c_p + 0.6 (alpha c0 + beta max|phi|)), the smaller of the two
   dt_stable_local = 1.0e300;
+  step_limit = {};
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
     if (!solid_type[type[i]]) continue;
@@ -1274,7 +1275,10 @@ void PairCSPMSolid::pass_forces(bool advance)
     const double viscous_step = h / (mat_i.longitudinal_speed +
                                      0.6 * (visc_alpha * mat_i.bulk_sound_speed + visc_beta * phi_max[i]));
     const double dt_i = std::fmin(courant, viscous_step);
-    if (dt_i < dt_stable_local) dt_stable_local = dt_i;
+    if (dt_i < dt_stable_local) {
+      dt_stable_local = dt_i;
+      step_limit = {tag[i], speed, phi_max[i]};
+    }
   }
 }
 

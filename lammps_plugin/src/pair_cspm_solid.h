@@ -76,6 +76,13 @@ class PairCSPMSolid : public LAMMPS_NS::Pair {
   const ElasticMaterial &material(int type) const { return materials[type]; }
   double smoothing_length() const { return kernel.smoothing_length(); }
   double local_stable_timestep() const { return dt_stable_local; }
+  // the owned atom that sets this rank's stable step: its ID, |v| and max|phi_ij|
+  struct StepLimit {
+    LAMMPS_NS::tagint tag = 0;
+    double speed = 0.0;
+    double phi_max = 0.0;
+  };
+  const StepLimit &local_step_limit() const { return step_limit; }
   double cfl() const { return cfl_number; }
   void set_cfl(double c) { cfl_number = c; }
   bool damage_enabled() const { return damage_on; }
@@ -249,6 +256,7 @@ class PairCSPMSolid : public LAMMPS_NS::Pair {
   FixCSPMSolid *fix = nullptr;
   CommMode comm_mode = CommMode::STATE;
   double dt_stable_local = 0.0;
+  StepLimit step_limit;
   std::vector<double> phi_max_of;    // per owned atom, pass 2: the largest -phi_ij (time step)
 
   void allocate();
