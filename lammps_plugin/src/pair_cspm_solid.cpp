@@ -1042,6 +1042,18 @@ void PairCSPMSolid::pass_forces(bool advance)
     double acc[3] = {0.0, 0.0, 0.0};
     double contact[3] = {0.0, 0.0, 0.0};
     double phi_max_i = 0.0;    // in a register: the stores into f[j] could otherwise alias it
+    // Monaghan's viscosity of an approaching pair (physics.md §3.4): phi_ij = h v_ij.x_ij /
+    // (r^2 + 0.01 h^2), Pi_ij = (-alpha c_mean phi + beta phi^2) / rho_mean; -phi raises the
+    // viscous time step bound of both atoms
+    auto viscous_pressure = [&](const double *d, double dvdx, int j, int jtype, bool j_owned) {
+      const double rsq = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+      const double phi = h * dvdx / (rsq + eta_sq);
+      const double c_mean = 0.5 * (mat_i.bulk_sound_speed + materials[jtype].bulk_sound_speed);
+      const double rho_mean = 0.5 * (rho_i + rho[j]);
+      if (-phi > phi_max_i) phi_max_i = -phi;
+      if (j_owned && -phi > phi_max[j]) phi_max[j] = -phi;
+      return (-visc_alpha * c_mean * phi + visc_beta * phi * phi) / rho_mean;
+    };
     char *bonded = damage_on ? bond_flag.data() + bond_offset[i] : nullptr;
     const double *r0 = damage_on ? bond_length.data() + bond_offset[i] : nullptr;
     const bool i_broken = damage_on && damage[i] >= broken_damage;
@@ -1117,14 +1129,9 @@ void PairCSPMSolid::pass_forces(bool advance)
             // the viscosity damps the contact only: separate bodies approaching each other
             // inside the kernel support but not yet touching feel nothing
             if (viscous && dvdx < 0.0) {
-              const double rsq = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
-              const double phi = h * dvdx / (rsq + eta_sq);
-              const double c_mean = 0.5 * (mat_i.bulk_sound_speed + materials[jtype].bulk_sound_speed);
-              const double visc = (-visc_alpha * c_mean * phi + visc_beta * phi * phi) / (0.5 * (rho_i + rho[j]));
+              const double visc = viscous_pressure(d, dvdx, j, jtype, j_owned);
               const double mj = mass[j];
               for (int k = 0; k < DIM; k++) pair_acc[k] = -mj * visc * grad[k];
-              if (-phi > phi_max_i) phi_max_i = -phi;
-              if (j_owned && -phi > phi_max[j]) phi_max[j] = -phi;
             }
           }
           for (int k = 0; k < DIM; k++) acc[k] += pair_acc[k];
@@ -1213,16 +1220,10 @@ void PairCSPMSolid::pass_forces(bool advance)
       if (viscous_pair || art_pair) {
         double T[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
         if (viscous_pair) {
-          const double rsq = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
-          const double phi = h * dvdx / (rsq + eta_sq);
-          const double c_mean = 0.5 * (mat_i.bulk_sound_speed + materials[jtype].bulk_sound_speed);
-          const double rho_mean = 0.5 * (rho_i + rho_j);
-          const double visc = (-visc_alpha * c_mean * phi + visc_beta * phi * phi) / rho_mean;
+          const double visc = viscous_pressure(d, dvdx, j, jtype, j_owned);
           T[XX] -= visc;
           T[YY] -= visc;
           T[ZZ] -= visc;
-          if (-phi > phi_max_i) phi_max_i = -phi;
-          if (j_owned && -phi > phi_max[j]) phi_max[j] = -phi;
         }
         if (art_pair) {
           const double *art_j = artificial[j];
