@@ -277,3 +277,17 @@ def test_report_rows_from_case_json_without_lammps(tmp_path):
     (out / "history.dat").write_text("# TimeStep v_t v_amp\n0 0 abc\n")
     bad = build_record(out, plots=False)
     assert "not a table of numbers" in bad.histories["history.dat"]["error"]
+
+
+def test_validate_default_runs_every_case(monkeypatch, tmp_path):
+    """`icecspm validate` without names runs every case of validate.VALIDATIONS (the README's
+    promise; the CLI once kept its own shorter list without the floating-ice cases)."""
+    from icecspm import cli, validate
+
+    called = []
+    for name in list(validate.VALIDATIONS):
+        monkeypatch.setitem(validate.VALIDATIONS, name,
+                            lambda name=name, **kw: called.append(name) or [])
+    cli.main(["validate", "--quiet", "--out", str(tmp_path)])
+    assert called == list(validate.VALIDATIONS)
+    assert "thickness-sweep" in called and "icebreaking" in called

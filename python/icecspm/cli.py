@@ -16,8 +16,6 @@ from .errors import IcecspmError, LammpsRunError
 
 __all__ = ["main", "build_parser"]
 
-VALIDATION_NAMES = ("patch-test", "bar-wave", "oscillating-plate", "rings", "parallel-restart",
-                    "tension", "fragments", "three-point-bending")
 
 
 def _np(text: str) -> int:
@@ -59,6 +57,7 @@ def _window(text: str):
 
 def build_parser() -> argparse.ArgumentParser:
     from .cases import CASES, RESOLUTIONS, TPB_LEVELS
+    from .validate import VALIDATIONS
 
     p = argparse.ArgumentParser(
         prog="icecspm",
@@ -74,7 +73,7 @@ def build_parser() -> argparse.ArgumentParser:
         "{'rows': [...]} plus a Markdown table; exit status 1 if any row fails.",
     )
     v.add_argument("names", nargs="*", metavar="NAME",
-                   help="validation cases to run (default: all): " + ", ".join(VALIDATION_NAMES))
+                   help="validation cases to run (default: all): " + ", ".join(VALIDATIONS))
     v.add_argument("--resolution", choices=RESOLUTIONS, default="quick",
                    help="quick (test-suite size, default) or paper (the paper's resolution; "
                    "slow)")
@@ -190,11 +189,11 @@ def _cmd_validate(args) -> int:
     from . import report
     from .validate import VALIDATIONS
 
-    names = args.names or list(VALIDATION_NAMES)
+    names = args.names or list(VALIDATIONS)
     unknown = [n for n in names if n not in VALIDATIONS]
     if unknown:
         raise IcecspmError(f"unknown validation case(s) {', '.join(unknown)}; accepted: "
-                           + ", ".join(VALIDATION_NAMES))
+                           + ", ".join(VALIDATIONS))
     progress = None if args.quiet else sys.stderr
     rows: list[report.Row] = []
     if args.levels and "three-point-bending" not in names:
