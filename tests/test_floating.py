@@ -133,7 +133,7 @@ def test_thickness_sweep_fits_the_ensemble_medians(monkeypatch, tmp_path):
     def fake_evaluate(case, run_dir):
         L = length(case)
         rows = [Row(case.NAME, Icebreaking.MEAN_LENGTH_ROW, L, L, "Eq. 7", 0.1, "quick"),
-                Row(case.NAME, "first crack: breaking length vs Eq. 7 [m]", L, L, "Eq. 7", 0.0,
+                Row(case.NAME, Icebreaking.FIRST_CRACK_ROW, L, L, "Eq. 7", 0.0,
                     "quick", kind="info")]
         event = {"time": 1.0, "front_before": 0.0, "front_after": L, "length": L,
                  "at_structure": True}

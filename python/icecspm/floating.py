@@ -458,6 +458,8 @@ class Icebreaking(FloatingSheet):
     NAME: ClassVar[str] = "icebreaking"
     #: the validated row of one run (validate_icebreaking pools it over an ensemble)
     MEAN_LENGTH_ROW: ClassVar[str] = "mean breaking length over the cracks [m]"
+    #: the first crack's length beside Eq. 7 (listed per thickness by the sweep)
+    FIRST_CRACK_ROW: ClassVar[str] = "first crack: breaking length vs Eq. 7 [m]"
     #: 2 the structure, 3 the clamp, 4 the ice of the absorbing zone
     UNBREAKABLE_TYPES: ClassVar[tuple[int, ...]] = (2, 3, 4)
     RESOLUTION_DEFAULTS: ClassVar[dict] = {
@@ -820,7 +822,7 @@ class Icebreaking(FloatingSheet):
                     f"{len(cracks.ahead)} ahead of it", 0.0, res, kind="info"),
                 Row(self.NAME, self.MEAN_LENGTH_ROW, mean,
                     beam.breaking_length, eq7, 0.10, res),
-                Row(self.NAME, "first crack: breaking length vs Eq. 7 [m]", first_length,
+                Row(self.NAME, self.FIRST_CRACK_ROW, first_length,
                     beam.breaking_length, eq7, 0.0, res, kind="info"),
                 Row(self.NAME, "first crack: breaking length vs the dynamic beam [m]",
                     first_length, dynamic.length, dyn_src, 0.0, res, kind="info"),

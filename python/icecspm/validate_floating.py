@@ -130,7 +130,7 @@ def _pool_ensemble(case: Icebreaking, rows: list[Row], details: dict, out: Path,
         return rows, single
     runs = {"case": details["breaking"]}
     for seed in seeds:
-        member = dataclasses.replace(case, jitter=ENSEMBLE_JITTER, seed=seed)
+        member = case.replace(jitter=ENSEMBLE_JITTER, seed=seed)
         run_dir = out / f"member-s{seed}"
         run_case(member, run_dir, nprocs=nprocs, progress=progress)
         runs[f"seed {seed}"] = member.breaking(read_frames(run_dir / "dump.ice",
@@ -204,8 +204,7 @@ def validate_thickness_sweep(resolution: str = "quick", out="runs/validate", npr
         means.append(validated.value)
         firsts.append(events[0]["length"] if events else None)
         dynamic.append(d["dynamic_breaking"]["length"])
-        first_row = next(r for r in case_rows
-                         if r.quantity == "first crack: breaking length vs Eq. 7 [m]")
+        first_row = next(r for r in case_rows if r.quantity == Icebreaking.FIRST_CRACK_ROW)
         rows += [dataclasses.replace(r, case="thickness-sweep", quantity=f"h = {h:g} m: "
                                      f"{r.quantity}", resolution=resolution)
                  for r in (validated, first_row)]
