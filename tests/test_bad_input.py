@@ -155,6 +155,15 @@ def test_timestep_error_names_the_atom_that_sets_it():
                  timestep="1e-6", run="velocity all set 0 0 0\nset atom 7 vx 3000\nrun 1")
 
 
+def test_collapsed_density_stops_the_run():
+    # a density <= 0 turns the 1/rho terms around (measured in the icebreaking rubble: the
+    # viscosity of a collapsed atom pulled its neighbour in until both flew at hundreds of m/s);
+    # the run stops after the step and names the atom. 'pre no' skips the density check of the
+    # run's set-up, so the collapse arrives in mid-run as it would from a step
+    expect_error(r"atom 7 has a density <= 0 at step 2 \(step\)",
+                 run="run 1\nset atom 7 sph/rho -900\nrun 1 pre no")
+
+
 def test_friction_range():
     expect_error(r"Coulomb friction coefficient must be in \[0, 10\], got -0.1",
                  pair=PAIR + " damage 2.4e6 4e6 friction -0.1")

@@ -13,8 +13,9 @@
 //   grad f_i = sum_j (f_j - f_i) g_ij,   g_ij = (V_j W_ij / h) R_i q(p_ij),
 //   q(p) = (p, p (x) p upper triangle),  R_i = first d rows of M_i^{-1},
 //   M_i = sum_j V_j W_ij q(p_ij) q(p_ij)^T     (5x5 in 2D, 9x9 in 3D).
-// Where M_i is singular (corners of tiny fragments, isolated particles) the fit falls back to
-// the linear one (exact for linear fields), and to zero weights if that is singular too.
+// Where M_i is singular or ill-conditioned (corners of tiny fragments, atoms with few bonds left,
+// isolated particles; kFitPivotFloor) the fit falls back to the linear one (exact for linear
+// fields), and to zero weights if that is ill-conditioned too.
 // Header-only, no LAMMPS dependency.
 
 #ifndef ICECSPM_CSPM_QUADRATIC_H
@@ -25,6 +26,19 @@
 namespace icecspm {
 
 constexpr int kMaxQuadraticTerms = 9;    // 3D: 3 linear + 6 quadratic
+
+// A fit is used only where every Gauss-Jordan pivot of its moment matrix is at least this
+// fraction of the matrix's largest diagonal entry; else the quadratic fit falls back to the
+// linear one, and that to no gradient. Intact lattice neighbourhoods, surfaces, edges and
+// corners included, have pivots of at least 0.067 (quadratic) and 0.60 (linear) at h/dx = 1.2
+// to 2 in 2D and 3D. Measured where the floor was 1e-8: an atom left with five bonds in the
+// rubble of the icebreaking case ran for 2 300 steps on a fit with pivots of 4e-3
+// (gradient rows 800x the bulk's); one broken bond later the pivots were 7e-8 (rows 1.6e8),
+// its velocity gradient drove its density negative in one step and the run blew up. The floor
+// rejects such near-singular fits and keeps the ones that ran stably (at 0.02, which also
+// rejects the 4e-3 fits, the crushing at the slope changed enough to move the quick
+// icebreaking ensemble's cracks: docs/pair_cspm_solid.rst).
+constexpr double kFitPivotFloor = 1.0e-3;
 
 inline int quadratic_terms(int dimension)
 {
@@ -219,7 +233,7 @@ inline int rows_from_moments(const double *moments, double *out)
   for (int c = 0; c < DIM; c++) unit[c][c] = 1.0;
   double X[3][kMaxQuadraticTerms];
   for (int c = 0; c < DIM * n; c++) out[c] = 0.0;
-  constexpr double tol = 1.0e-8;
+  constexpr double tol = kFitPivotFloor;
   // solve_first_rows, unrolled
   if (gauss_jordan_rows<3, n, DIM>(M, unit, n, DIM, tol, X)) {
     for (int c = 0; c < DIM; c++)

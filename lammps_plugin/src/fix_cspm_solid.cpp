@@ -210,21 +210,29 @@ void FixCSPMSolid::check_state(const char *where)
   tagint *tag = atom->tag;
   int *type = atom->type;
   const int nlocal = atom->nlocal;
-  double bad_tag = 1.0e300;
+  // the smallest tag of an atom with a non-finite state, and of one with a density <= 0 (a
+  // collapsed atom: its 1/rho terms, the viscosity's among them, change sign and pull)
+  double bad_tag = 1.0e300, collapsed_tag = 1.0e300;
   for (int i = 0; i < nlocal; i++) {
     if (!pair->is_solid_type(type[i])) continue;
     bool finite = std::isfinite(rho[i]);
     for (int k = 0; k < 3; k++) finite = finite && std::isfinite(x[i][k]) && std::isfinite(v[i][k]);
     for (int k = 0; k < 6; k++) finite = finite && std::isfinite(stress[i][k]);
-    if (!finite && static_cast<double>(tag[i]) < bad_tag) bad_tag = static_cast<double>(tag[i]);
+    const double t = static_cast<double>(tag[i]);
+    if (!finite && t < bad_tag) bad_tag = t;
+    if (finite && !(rho[i] > 0.0) && t < collapsed_tag) collapsed_tag = t;
   }
-  double local[2] = {pair->local_stable_timestep(), bad_tag};
-  double global[2];
-  MPI_Allreduce(local, global, 2, MPI_DOUBLE, MPI_MIN, world);
+  double local[3] = {pair->local_stable_timestep(), bad_tag, collapsed_tag};
+  double global[3];
+  MPI_Allreduce(local, global, 3, MPI_DOUBLE, MPI_MIN, world);
   if (global[1] < 1.0e300)
     error->all(FLERR, "{}: atom {} has a non-finite position, velocity, density or stress at step {} "
                "({}); the run is unstable (check the time step, the viscosity and the boundary set-up)",
                kStyle, static_cast<bigint>(global[1]), update->ntimestep, where);
+  if (global[2] < 1.0e300)
+    error->all(FLERR, "{}: atom {} has a density <= 0 at step {} ({}): a velocity gradient of order "
+               "1/dt collapsed it (check the time step and the viscosity)",
+               kStyle, static_cast<bigint>(global[2]), update->ntimestep, where);
   const double dt_stable = global[0];
   if (update->dt > dt_stable * (1.0 + 1.0e-12)) {
     // on the way to the error only: the atom that sets the estimate, from the rank that has it

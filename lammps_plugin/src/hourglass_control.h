@@ -93,7 +93,8 @@ class HourglassFitter {
 
   // map[kHourglassMapValues]: H (3 x kMaxHourglassTerms, unused columns 0) and the active
   // flag. The quadratic fit falls back to the linear one (its leading d x d block) where its
-  // moment matrix is singular; the flag is 0 if that is singular too. Returns the flag.
+  // moment matrix is singular or ill-conditioned (kFitPivotFloor); the flag is 0 if that is too.
+  // Returns the flag.
   int solve(double *map) const
   {
     for (int k = 0; k < kHourglassMapValues; k++) map[k] = 0.0;
@@ -101,7 +102,7 @@ class HourglassFitter {
     for (int a = 0; a < n_; a++)
       for (int b = 0; b < n_; b++) M[a][b] = a <= b ? M_[a][b] : M_[b][a];
     double G[3][kMaxHourglassTerms];
-    constexpr double tol = 1.0e-8;
+    constexpr double tol = kFitPivotFloor;    // cspm_quadratic.h
     int used = 0;
     // G = N M^{-1} (M symmetric): solve_rows of cspm_quadratic.h, quadratic then linear
     if (solve_rows(M, N_, n_, 3, tol, G)) used = n_;
@@ -142,8 +143,8 @@ class HourglassMoments {
   }
 
   // inverse[a * terms() + b] = (M^{-1})_ab for a, b < the returned number of terms used: all of
-  // them, the linear d where the quadratic M is singular (HourglassFitter's fallback), 0 if
-  // singular (inactive)
+  // them, the linear d where the quadratic M is singular or ill-conditioned (HourglassFitter's
+  // fallback), 0 if that is too (inactive)
   int invert(double *inverse) const
   {
     for (int k = 0; k < n_ * n_; k++) inverse[k] = 0.0;
@@ -153,7 +154,7 @@ class HourglassMoments {
     double unit[kMaxHourglassTerms][kMaxHourglassTerms] = {};
     for (int a = 0; a < n_; a++) unit[a][a] = 1.0;
     double X[kMaxHourglassTerms][kMaxHourglassTerms];
-    constexpr double tol = 1.0e-8;
+    constexpr double tol = kFitPivotFloor;    // cspm_quadratic.h
     int used = 0;
     if (gauss_jordan_rows<kMaxHourglassTerms>(M, unit, n_, n_, tol, X)) used = n_;
     else if (n_ > dim_ && gauss_jordan_rows<kMaxHourglassTerms>(M, unit, dim_, dim_, tol, X)) used = dim_;

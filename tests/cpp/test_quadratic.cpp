@@ -2,7 +2,8 @@
 // Unit tests of cspm_quadratic.h: the second-order gradient weights reproduce the gradient of
 // any quadratic field exactly (to round-off) at interior, free-surface and corner particles of a
 // randomly perturbed lattice in 2D and 3D, where the first-order CSPM gradient does not; the
-// linear fallback takes over where the quadratic moment matrix is singular; the moments added
+// linear fallback takes over where the quadratic moment matrix is singular or ill-conditioned
+// (an atom of the icebreaking rubble, measured); the moments added
 // from one end of a pair for both atoms equal the moments each atom forms alone.
 // Prints "N passed, N failed" last; exit code 1 on any failure.
 
@@ -163,21 +164,56 @@ void fallback_test()
         "linear fallback is exact for linear fields", std::fabs(grad[0] - 2.0) + std::fabs(grad[1] + 3.0));
 }
 
+// the moments (packed, rows_from_moments order) of an atom left with five bonds in the rubble of
+// the icebreaking case (h = 0.075 m), one step before and one step after a sixth bond broke:
+// quadratic pivots 4e-3 and 7e-8 of the largest diagonal entry (gradient rows of up to 1.6e3
+// and 1.6e8 against 2 in the bulk; the second drove its density negative in one step). The
+// first keeps its quadratic fit (it ran stably); the second is below kFitPivotFloor and takes
+// the linear fit, whose pivot is 0.17.
+void ill_conditioned_rubble_test()
+{
+  const double before[12] = {0.11509775, 0.015316301, 0.10198068, -0.002850176, -0.0072293007,
+                             -0.0023676484, -0.1022915, 0.14884604, 0.031653578, 0.014056374,
+                             0.013999768, 0.12263079};
+  const double after[12] = {0.11325725, 0.027188283, 0.025347443, -0.0030846452, -0.0057080362,
+                            -0.012188095, -0.0388794, 0.14881019, 0.0318527, 0.012798314,
+                            0.022125156, 0.070160985};
+  double rows[3 * kMaxQuadraticTerms];
+  check(rows_from_moments<2>(before, rows) == 2, "rubble neighbourhood at pivot 4e-3: quadratic fit",
+        rows_from_moments<2>(before, rows));
+  const int kind = rows_from_moments<2>(after, rows);
+  check(kind == 1, "near-singular rubble neighbourhood (pivot 7e-8): linear fallback", kind);
+  // the linear rows are the inverse of the 2 x 2 block [[xx, xy], [xy, yy]]
+  const double *m = after;
+  const double det = m[0] * m[2] - m[1] * m[1];
+  const double expected[4] = {m[2] / det, -m[1] / det, -m[1] / det, m[0] / det};
+  const double got[4] = {rows[0], rows[1], rows[5], rows[6]};
+  double worst = 0.0, rest = 0.0;
+  for (int k = 0; k < 4; k++) worst = std::fmax(worst, std::fabs(got[k] - expected[k]) / std::fabs(expected[0]));
+  for (int c = 0; c < 2; c++)
+    for (int a = 2; a < 5; a++) rest = std::fmax(rest, std::fabs(rows[c * 5 + a]));
+  check(worst < 1.0e-12 && rest == 0.0, "linear fallback rows: the inverse of the linear block", worst + rest);
+}
+
 // add_pair_moments fills the moments of both atoms of each pair (the pair visited once); they
 // must equal the moments each atom accumulates from its own side (the full-list form), so that
-// the gradient rows of both agree: compared entry by entry through the rows of a random cloud
+// the gradient rows of both agree: compared entry by entry through the rows of a perturbed lattice
 template <int DIM>
 void pair_moments_test(unsigned seed)
 {
   constexpr int n = DIM == 2 ? 5 : 9;
   constexpr int count = quadratic_moment_count(DIM);
   std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> coord(-1.5, 1.5), weight(0.1, 1.0);
-  const int natoms = 12;
+  std::uniform_real_distribution<double> shift(-0.15, 0.15), weight(0.1, 1.0);
+  // a lattice of spacing 0.5 over [-1, 1]^DIM, each point moved up to 0.15 (a random cloud is
+  // too ill-conditioned for the quadratic fit: kFitPivotFloor)
+  const int side = 5;
+  const int natoms = DIM == 2 ? side * side : side * side * side;
   std::vector<Point> pts(natoms);
   std::vector<double> w(natoms);
   for (int a = 0; a < natoms; a++) {
-    for (int c = 0; c < 3; c++) pts[a].x[c] = c < DIM ? coord(rng) : 0.0;
+    const int index[3] = {a % side, (a / side) % side, a / (side * side)};
+    for (int c = 0; c < 3; c++) pts[a].x[c] = c < DIM ? -1.0 + 0.5 * index[c] + shift(rng) : 0.0;
     w[a] = weight(rng);
   }
   std::vector<double> paired(natoms * count, 0.0);
@@ -217,6 +253,7 @@ int main()
   lattice_test(2, 14, 12u);
   lattice_test(3, 8, 13u);
   fallback_test();
+  ill_conditioned_rubble_test();
   pair_moments_test<2>(21u);
   pair_moments_test<3>(22u);
   std::printf("%d passed, %d failed\n", passed, failed);
