@@ -179,8 +179,8 @@ void ill_conditioned_rubble_test()
                             -0.012188095, -0.0388794, 0.14881019, 0.0318527, 0.012798314,
                             0.022125156, 0.070160985};
   double rows[3 * kMaxQuadraticTerms];
-  check(rows_from_moments<2>(before, rows) == 2, "rubble neighbourhood at pivot 4e-3: quadratic fit",
-        rows_from_moments<2>(before, rows));
+  const int kind_before = rows_from_moments<2>(before, rows);
+  check(kind_before == 2, "rubble neighbourhood at pivot 4e-3: quadratic fit", kind_before);
   const int kind = rows_from_moments<2>(after, rows);
   check(kind == 1, "near-singular rubble neighbourhood (pivot 7e-8): linear fallback", kind);
   // the linear rows are the inverse of the 2 x 2 block [[xx, xy], [xy, yy]]
