@@ -17,7 +17,6 @@ from .errors import IcecspmError, LammpsRunError
 __all__ = ["main", "build_parser"]
 
 
-
 def _np(text: str) -> int:
     try:
         n = int(text)
