@@ -4,6 +4,7 @@ interrupted at a restart step and continued that ends where the uninterrupted ru
 
 from __future__ import annotations
 
+import json
 import re
 from pathlib import Path
 
@@ -24,7 +25,7 @@ def test_every_deck_writes_restart_files(tmp_path):
     for name in ("patch-test", "bar-wave", "rings", "tension", "three-point-bending"):
         case = make_case(name)
         text = case.render_deck(tmp_path / name).read_text()
-        k = restart.restart_interval(case.total_steps)
+        k = restart.restart_interval(case.total_steps, restart.history_window(text))
         assert f"restart {k} restart.a.lmp restart.b.lmp\nrun {case.total_steps}\n" in text
         assert 1 <= case.total_steps / k <= restart.RESTARTS_PER_RUN
     # run 0 writes none; a deck with its own restart command is left alone
@@ -39,6 +40,10 @@ def test_restart_interval():
     assert restart.restart_interval(1) == 1
     assert restart.restart_interval(1000) == 250
     assert restart.restart_interval(1001) == 251
+    assert restart.restart_interval(848, 20) == 220  # on the averaging windows of the history
+    assert restart.restart_interval(10, 20) == 3  # unless that is longer than the run
+    deck = "fix a all ave/time 1 20 20 v_t file a.dat\nfix b all ave/time 5 2 30 v_t file b.dat\n"
+    assert restart.history_window(deck) == 60 and restart.history_window("run 10\n") == 1
 
 
 # ---------------------------------------------------------------- continuation deck
@@ -207,7 +212,7 @@ def test_damage_case_continues_exactly(plugin, tmp_path):
     full, part = tmp_path / "full", tmp_path / "part"
     run_deck(case.render_deck(full), progress=None)
     deck = case.render_deck(part)
-    k = restart.restart_interval(case.total_steps)
+    k = restart.restart_interval(case.total_steps, restart.history_window(deck.read_text()))
     _interrupt(deck, k + k // 2)
     res = restart.continue_run(part, progress=None)
     assert res.continued_from == ("restart.a.lmp", k) and res.last_step == case.total_steps
@@ -223,3 +228,47 @@ def test_a_fresh_run_removes_restart_files_of_an_earlier_run(plugin, tmp_path):
     assert not (tmp_path / "restart.b.lmp").exists()
     assert not (tmp_path / restart.CONTINUATION_DECK).exists()
     assert restart.restart_step(tmp_path / "restart.a.lmp").step == 1  # written at step 1
+
+
+# ---------------------------------------------------------------- extension (--until)
+@pytest.mark.lammps
+def test_extended_run_matches_the_longer_run(plugin, tmp_path, capsys):
+    """A finished icebreaking run extended with --until ends with the history of the run
+    rendered that long from the start (same ranks: the same trajectory, to round-off)."""
+    short, until = 0.05, 0.1
+    ext, full = tmp_path / "ext", tmp_path / "full"
+    case = make_case("icebreaking", "quick", {"run_time": short})
+    run_deck(case.render_deck(ext), progress=None)
+    longer = case.replace(run_time=until)
+    run_deck(longer.render_deck(full), progress=None)
+    assert main(["run", "--restart", str(ext), "--until", str(until), "--quiet",
+                 "--no-report"]) == 0, capsys.readouterr().err
+    ha, hb = (np.loadtxt(d / "forces.dat", ndmin=2) for d in (full, ext))
+    _same(ha[:, 0], hb[:, 0], 0.0)  # the same rows (steps), none twice
+    _same(ha, hb)
+    assert (ext / "forces.dat").read_text().count("# TimeStep") == 1
+    deck = (ext / "in.lmp").read_text()
+    assert f"\nrun {longer.total_steps}\n" in deck and "--until 0.1" in deck
+    desc = json.loads((ext / "case.json").read_text())
+    assert desc["parameters"]["run_time"]["value"] == until
+    assert desc["extended_from"] == [{"run_time": short, "steps": case.total_steps}]
+    # the run now ends at until: an --until not after it is refused with one line
+    for t, match in ((until, "must be later"), (0.02, "must be later")):
+        assert main(["run", "--restart", str(ext), "--until", str(t), "--quiet"]) == 2
+        err = capsys.readouterr().err
+        assert match in err and "Traceback" not in err
+
+
+def test_until_refusals(tmp_path, capsys):
+    # a case without run_time, a deck changed by hand, --until without --restart
+    make_case("bar-wave").render_deck(tmp_path / "bar")
+    with pytest.raises(IcecspmError, match="no run_time parameter"):
+        restart.extend_run(tmp_path / "bar", 1.0)
+    d = tmp_path / "ice"
+    deck = make_case("icebreaking", "quick", {"run_time": 0.05}).render_deck(d)
+    deck.write_text(deck.read_text().replace(" contact 0.01 ", " contact 0.02 "))
+    with pytest.raises(IcecspmError, match="differs from the case .* contact 0.02"):
+        restart.extend_run(d, 0.1)
+    assert json.loads((d / "case.json").read_text())["parameters"]["run_time"]["value"] == 0.05
+    assert main(["run", "icebreaking", "--until", "1"]) == 2
+    assert "give it with --restart" in capsys.readouterr().err

@@ -119,6 +119,10 @@ def build_parser() -> argparse.ArgumentParser:
                    "RUN_DIR/in.restart.lmp, runs the remaining steps and appends to the log, "
                    "history files and dumps; give no CASE, --set, --resolution, --out or "
                    "--render-only with it")
+    r.add_argument("--until", metavar="SECONDS", type=float, default=None,
+                   help="with --restart: extend the run to t = SECONDS (cases with a "
+                   "run_time, e.g. icebreaking; the deck keeps its output intervals, "
+                   "case.json records the original run_time)")
     r.add_argument("--set", dest="overrides", action="append", default=[], metavar="KEY=VALUE",
                    help="override a case parameter (repeatable, applied after a TOML file's "
                    "values); unknown keys and values out of range are rejected. Parameters "
@@ -228,6 +232,8 @@ def _cmd_run(args) -> int:
                            "mpiexec -n N lmp)")
     if args.restart is not None:
         return _cmd_continue(args)
+    if args.until is not None:
+        raise IcecspmError("--until extends a run: give it with --restart RUN_DIR")
     if args.case is None:
         raise IcecspmError("run: give a CASE (a case name or a TOML file) or --restart RUN_DIR")
     if is_case_file(args.case):
@@ -252,7 +258,7 @@ def _cmd_run(args) -> int:
 
 
 def _cmd_continue(args) -> int:
-    from .restart import continue_run
+    from .restart import continue_run, extend_run
 
     extra = [name for name, given in (("CASE", args.case is not None),
                                       ("--set", bool(args.overrides)),
@@ -263,6 +269,11 @@ def _cmd_continue(args) -> int:
         raise IcecspmError(f"--restart continues RUN_DIR as it was rendered: "
                            f"{', '.join(extra)} cannot be given with it")
     out = args.restart
+    if args.until is not None:
+        first, last = extend_run(out, args.until)
+        if not args.quiet:
+            print(f"extended {out}: run {first} -> {last} steps (t = {args.until:g} s)",
+                  file=sys.stderr)
     res = continue_run(out, nprocs=args.np, progress=None if args.quiet else sys.stderr,
                        inprocess=args.inprocess)
     name, step = res.continued_from

@@ -3,7 +3,9 @@
 
 Every deck that ``case.render_deck`` writes saves restart files a few times per run
 (:func:`add_restart_lines`: ``restart K restart.a.lmp restart.b.lmp`` before each ``run``, K =
-ceil(steps / 4); LAMMPS toggles between the two files, so the last two are kept).
+ceil(steps / 4) rounded up to a multiple of the ``fix ave/time`` Nfreq values, so that a
+continuation starts on the boundary of every averaging window; LAMMPS toggles between the
+two files, so the last two are kept).
 
 :func:`continue_run` (``icecspm run --restart RUN_DIR``) continues a run from the newer of
 them: it reads the step of each file (``lmp -r2info``), renders ``in.restart.lmp`` from the
@@ -31,16 +33,27 @@ settings and processor layout the continued run reproduces the uninterrupted one
 
 Only decks with one ``run`` command can be continued (not the two-part decks of the
 parallel-restart and fragments validations, which write their own restart file).
+
+:func:`extend_run` (``icecspm run --restart RUN_DIR --until T``) makes a run of a case with a
+``run_time`` parameter end later: it checks that the case rendered with ``run_time = T`` has
+the same data file and the same deck apart from integers (step counts and output intervals),
+then sets the deck's ``run`` to the longer case's step count and rewrites ``case.json``
+(``run_time = T``, the original duration under ``extended_from``).  The deck keeps its output
+intervals, so the continued history and dumps go on at the same spacing.  The continuation
+starts from the newest restart file, which is the last step of the run only when the restart
+interval divides it (the steps after it are run again, to the same trajectory).
 """
 
 from __future__ import annotations
 
+import json
 import math
 import os
 import re
 import shlex
 import subprocess
 import sys
+import tempfile
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import TextIO
@@ -50,9 +63,9 @@ from .errors import IcecspmError
 from .run import deck_commands
 
 __all__ = ["RESTART_FILES", "RESTARTS_PER_RUN", "CONTINUATION_DECK", "restart_interval",
-           "add_restart_lines", "restart_files", "restart_step", "latest_restart",
+           "history_window", "add_restart_lines", "restart_files", "restart_step", "latest_restart",
            "RestartInfo", "Continuation", "continuation_deck", "clean_history", "clean_dump",
-           "continue_run"]
+           "extend_run", "continue_run"]
 
 #: the two files LAMMPS toggles between (``restart K a b``): the last two restarts are kept
 RESTART_FILES = ("restart.a.lmp", "restart.b.lmp")
@@ -65,9 +78,25 @@ _RUN = re.compile(r"^\s*run\s+(\d+)\b")
 
 
 # ---------------------------------------------------------------- rendering
-def restart_interval(nsteps: int) -> int:
-    """Steps between restart files of a ``run nsteps``: RESTARTS_PER_RUN files per run."""
-    return max(1, math.ceil(int(nsteps) / RESTARTS_PER_RUN))
+def restart_interval(nsteps: int, window: int = 1) -> int:
+    """Steps between restart files of a ``run nsteps``: RESTARTS_PER_RUN files per run,
+    rounded up to a multiple of ``window`` (the averaging windows of the deck's histories)
+    unless that is longer than the run."""
+    k = max(1, math.ceil(int(nsteps) / RESTARTS_PER_RUN))
+    on_window = math.ceil(k / window) * window
+    return on_window if on_window <= int(nsteps) else k
+
+
+def history_window(text: str) -> int:
+    """Least common multiple of the Nfreq of the deck's ``fix ave/time`` commands: a
+    continuation from a multiple of it starts at the beginning of every averaging window
+    (from anywhere else LAMMPS skips the window it starts in, and a history row is lost)."""
+    window = 1
+    for ln in deck_commands(text):
+        w = _words(ln)
+        if len(w) >= 7 and w[0] == "fix" and w[3] == "ave/time" and w[6].isdigit():
+            window = math.lcm(window, int(w[6]))
+    return window
 
 
 def _words(line: str) -> list[str]:
@@ -97,11 +126,12 @@ def add_restart_lines(text: str) -> str:
     lines = text.splitlines()
     if any(_words(ln)[:1] == ["restart"] for ln in lines):
         return text
+    window = history_window(text)
     out = []
     for ln in lines:
         m = _RUN.match(ln)
         if m and int(m.group(1)) > 0:
-            k = restart_interval(int(m.group(1)))
+            k = restart_interval(int(m.group(1)), window)
             out += [f"# restart files every {k} steps, the last two kept: "
                     "'icecspm run --restart .' continues from the newer",
                     f"restart {k} {RESTART_FILES[0]} {RESTART_FILES[1]}"]
@@ -391,6 +421,72 @@ def _clean(run_dir: Path, cont: Continuation, upto: int | None) -> None:
         clean_history(run_dir / name, upto)
     for name in cont.dumps:
         clean_dump(run_dir / name, upto)
+
+
+# ---------------------------------------------------------------- extension
+def _masked_commands(text: str) -> list[list[str]]:
+    """Commands of a deck as word lists with integer words masked and ``restart`` commands
+    left out: what must agree between a run's deck and the longer case's."""
+    out = []
+    for ln in deck_commands(text):
+        w = _words(ln)
+        if not w or w[0] == "restart":
+            continue
+        out.append(["<int>" if re.fullmatch(r"[+-]?\d+", x) else x for x in w])
+    return out
+
+
+def extend_run(run_dir, until: float, deck_name: str = "in.lmp") -> tuple[int, int]:
+    """Make the run of ``run_dir`` end at t = ``until`` s (see the module docstring); returns
+    (old, new) last step.  IcecspmError if the case has no ``run_time``, ``until`` is not
+    after it, or the longer case would differ from the run in anything but its length."""
+    from .casefile import case_from_json
+
+    run_dir = Path(run_dir).resolve()
+    deck = run_dir / deck_name
+    if not deck.is_file():
+        raise IcecspmError(f"--restart: {run_dir} is not a run directory (no {deck_name})")
+    case = case_from_json(run_dir)
+    if not hasattr(case, "run_time"):
+        raise IcecspmError(f"--until: case {case.NAME} has no run_time parameter; only runs "
+                           "of cases with one (icebreaking) can be extended")
+    if not until > case.run_time:
+        raise IcecspmError(f"--until {until:g}: must be later than the run's run_time "
+                           f"{case.run_time:g} s")
+    longer = case.replace(run_time=float(until))
+    text = deck.read_text()
+    with tempfile.TemporaryDirectory() as tmp:
+        new_deck = longer.write_inputs(Path(tmp))
+        same_data = (Path(tmp) / "data.lmp").read_bytes() == (run_dir / "data.lmp").read_bytes()
+        new_text = new_deck.read_text()
+    if not same_data:
+        raise IcecspmError(f"--until {until:g}: the case with run_time = {until:g} s has "
+                           "another data file (its geometry depends on the run time); render "
+                           "a new run instead")
+    old_cmds, new_cmds = _masked_commands(text), _masked_commands(new_text)
+    if old_cmds != new_cmds:
+        diff = next((" ".join(a) for a, b in zip(old_cmds, new_cmds) if a != b),
+                    f"{len(old_cmds)} against {len(new_cmds)} commands")
+        raise IcecspmError(f"--until {until:g}: {deck_name} differs from the case with "
+                           f"run_time = {until:g} s in more than its step counts ({diff}); "
+                           "render a new run instead")
+    lines = text.splitlines()
+    runs = [k for k, ln in enumerate(lines) if _RUN.match(ln)]
+    if len(runs) != 1:
+        raise IcecspmError(f"{deck_name}: {len(runs)} run commands (only decks with a single "
+                           "run can be extended)")
+    old = int(_RUN.match(lines[runs[0]]).group(1))
+    lines[runs[0]:runs[0] + 1] = [
+        f"# extended by 'icecspm run --restart . --until {until:g}' from run {old} "
+        f"(run_time {case.run_time:g} s); output intervals kept",
+        f"run {longer.total_steps}"]
+    desc = longer.to_dict()
+    prev = json.loads((run_dir / "case.json").read_text())
+    desc["extended_from"] = prev.get("extended_from", []) + [
+        {"run_time": case.run_time, "steps": old}]
+    deck.write_text("\n".join(lines) + "\n")
+    (run_dir / "case.json").write_text(json.dumps(desc, indent=2, default=float) + "\n")
+    return old, longer.total_steps
 
 
 # ---------------------------------------------------------------- continue
