@@ -197,8 +197,9 @@ class SolidCase(CaseBase):
                       choices=("symmetric", "difference"))
     hourglass: float = param(0.0, SRC_STYLE + ": hourglass control off (C = 1 removes the "
                              "odd-even mode, largest bond stretch in uniaxial tension 1.99 -> "
-                             "1.03 x nominal, but costs about 7x the CPU time with cspm2, docs/performance.md; "
-                             "docs/pair_cspm_solid.rst)", lo=0.0, hi=1.0)
+                             "1.03 x nominal, but costs 1.6x (2D) / 1.7x (3D) the CPU time of "
+                             "cspm2, docs/performance.md; docs/pair_cspm_solid.rst)", lo=0.0,
+                             hi=1.0)
     hourglass_fit: str = param("quadratic", SRC_STYLE + ": the quadratic fit leaves bending "
                                "alone (the linear fit also penalises curvature)",
                                choices=("linear", "quadratic"))
@@ -1254,7 +1255,7 @@ class ThreePointBending(DamageCase):
 
     NAME: ClassVar[str] = "three-point-bending"
     RESOLUTION_DEFAULTS: ClassVar[dict] = {"quick": {"level": "coarse"},
-                                           "paper": {"level": "SPH1"}}
+                                           "paper": {"level": "SPH1", "hourglass": 1.0}}
     DIM: ClassVar[int] = 3
 
     model: str = param("cspm", "case variant: cspm (this plugin) or pmb (LAMMPS pair_style "
@@ -1263,10 +1264,17 @@ class ThreePointBending(DamageCase):
                        "140x15x15, 186x20x20 (" + SRC_3PB + ": resolutions); dx = height/n",
                        choices=tuple(TPB_LEVELS))
     correction: str = param("cspm2", "measured (coarse 47x5x5, 2 ranks): first-order cspm "
-                            "gives an elastic slope 31% below 48EI/L0^3, cspm2 4.0% below "
-                            "(0.15% above Timoshenko) with the two-speed strength ratio "
-                            "0.996; paper grids with cspm2 not run",
+                            "gives an elastic slope 31% below 48EI/L0^3, cspm2 3.5% below "
+                            "(0.7% above Timoshenko); SPH1/SPH2: docs/records",
                             choices=CORRECTIONS)
+    hourglass: float = param(0.0, "quick (coarse): off; paper grids: C = 1. Measured at SPH1 "
+                             "(93x10x10, 0.04 m/s): without it the odd-even mode overstretched "
+                             "bonds under the rollers from 91 N on, 1124 were cut by the "
+                             "stretch rule before the peak and the beam broke at 2.289 MPa; "
+                             "with it no bond broke and no atom was damaged before the "
+                             "Drucker-Prager onset at the bottom fibre, 2.391 MPa (slope "
+                             "-7.3% of 48EI/L0^3, -7.8% without). Coarse with C = 1: 2.467 "
+                             "MPa, slope -5.0% (without: 2.03 MPa, -3.5%)", lo=0.0, hi=1.0)
     E: float = param(6.81e9, SRC_3PB + ": E_Pa", lo=0.0, lo_open=True)
     nu: float = param(0.33, SRC_3PB + ": nu", lo=-1.0, hi=0.5, lo_open=True, hi_open=True)
     rho0: float = param(896.977, SRC_3PB + ": rho", lo=0.0, lo_open=True)

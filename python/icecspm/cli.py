@@ -88,7 +88,7 @@ def build_parser() -> argparse.ArgumentParser:
                    metavar="LEVEL",
                    help="three-point-bending only: the grids to run, of "
                    + ", ".join(TPB_LEVELS) + " (default: coarse at quick, SPH1 SPH2 SPH3 at "
-                   "paper; SPH3 takes about 12 hours on 2 cores here)")
+                   "paper; SPH3 takes about 6.6 hours on 2 cores here)")
     v.add_argument("--quiet", action="store_true", help="no progress lines on stderr")
 
     r = sub.add_parser(
