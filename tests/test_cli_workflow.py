@@ -115,6 +115,8 @@ def test_validate_levels_bad_usage(capsys, tmp_path, monkeypatch):
                         "rings", lambda **kw: called.append(kw) or [])
     assert main(["validate", "rings", "--levels", "SPH1", "--out", str(tmp_path)]) == 2
     assert "--levels applies to three-point-bending only" in capsys.readouterr().err
+    assert main(["validate", "rings", "--reuse", "--out", str(tmp_path)]) == 2
+    assert "--reuse applies to three-point-bending only" in capsys.readouterr().err
     with pytest.raises(SystemExit) as e:
         main(["validate", "three-point-bending", "--levels", "SPH9"])
     assert e.value.code == 2 and "invalid choice: 'SPH9'" in capsys.readouterr().err

@@ -231,22 +231,58 @@ def test_pieces_from_fragments():
 
 
 # ---------------------------------------------------------------- flexural strength
+def _beam_load_curve(ramp_time=0.0, inertia=0.0):
+    """Indenter at 0.04 m/s (physics.md §7.3 case), ramped up over ramp_time, on a linear
+    beam of 48 EI/L0^3 that fails at the 2.5 MPa load; during the ramp the load carries a
+    constant inertia force (the beam accelerated with the indenter)."""
+    k_beam, P_f, v = 3.028e6, 952.8, 0.04  # N/m (L0 = 0.6 m), N, m/s
+    t = np.linspace(0.0, 0.015, 15001)
+    d = np.where(t < ramp_time, v * t**2 / (2 * ramp_time + 1e-300), v * (t - 0.5 * ramp_time))
+    P = k_beam * d + np.where(t < ramp_time, inertia, 0.0)
+    P = -np.where(P < P_f, P, 0.05 * P_f)  # the indenter force points down; brittle drop
+    return t, P, d, k_beam, P_f
+
+
 def test_flexural_strength_from_load_curve():
-    """A linear rise at 48 EI/L0^3 to the 2.5 MPa failure load, then a drop (physics.md §7.3)."""
-    k_beam = 3.028e6  # N/m, L0 = 0.6 m
-    P_f = 952.8
-    d = np.linspace(0.0, 0.5e-3, 5001)
-    P = -np.where(k_beam * d < P_f, k_beam * d, 0.05 * P_f)  # indenter force points down
-    r = reduce.flexural_strength_from_load_curve(P, span=0.6, width=0.07, thickness=0.07,
-                                                 displacement=d)
-    assert r.strength == pytest.approx(2.5e6, rel=2e-3)
-    assert r.peak_load == pytest.approx(P_f, rel=2e-3)
+    """A linear rise at 48 EI/L0^3 to the 2.5 MPa failure load, then a drop (physics.md §7.3):
+    the line through the samples before the drop reproduces the load at the drop to the
+    sampling step (P_f 0.004% per sample), the least-squares fit the slope to round-off."""
+    t, P, d, k_beam, P_f = _beam_load_curve()
+    r = reduce.flexural_strength_from_load_curve(t, P, span=0.6, width=0.07, thickness=0.07,
+                                                 deflection=d, chatter_samples=20)
+    assert r.failed
+    assert r.strength == pytest.approx(2.5e6, rel=2e-4)
+    assert r.peak_load == pytest.approx(P_f, rel=2e-4)
     assert r.stiffness == pytest.approx(k_beam, rel=1e-9)
-    assert r.displacement_at_peak == pytest.approx(P_f / k_beam, abs=1e-6)
-    no_d = reduce.flexural_strength_from_load_curve(P, span=0.6, width=0.07, thickness=0.07)
+    assert r.deflection_at_peak == pytest.approx(P_f / k_beam, rel=2e-4)
+    no_d = reduce.flexural_strength_from_load_curve(t, P, span=0.6, width=0.07, thickness=0.07)
     assert no_d.stiffness is None and no_d.strength == r.strength
+    # a load that never collapses: the peak is the running mean's maximum, and it is flagged
+    rising = reduce.flexural_strength_from_load_curve(t, t, span=0.6, width=0.07,
+                                                      thickness=0.07)
+    assert not rising.failed and rising.index == t.size - 1
     with pytest.raises(IcecspmError, match=">= 2 finite"):
-        reduce.flexural_strength_from_load_curve([1.0], span=0.6, width=0.07, thickness=0.07)
+        reduce.flexural_strength_from_load_curve([0.0], [1.0], span=0.6, width=0.07,
+                                                 thickness=0.07)
+    with pytest.raises(IcecspmError, match="fit_up_to"):
+        reduce.flexural_strength_from_load_curve(t, P, span=0.6, width=0.07, thickness=0.07,
+                                                 fit_up_to=0.0)
+
+
+def test_flexural_stiffness_is_fitted_after_the_loading_ramp():
+    """While the indenter accelerates, the load carries the beam's inertia; a fit across the
+    end of the ramp reads the drop of that force as a softer beam."""
+    ramp, inertia = 0.004, 16.0  # s (about T1), N (the SPH1 run: P - R = m a / 2 in the ramp)
+    t, P, d, k_beam, _ = _beam_load_curve(ramp_time=ramp, inertia=inertia)
+    kw = dict(span=0.6, width=0.07, thickness=0.07, deflection=d, chatter_samples=20)
+    across = reduce.flexural_strength_from_load_curve(t, P, **kw)
+    after = reduce.flexural_strength_from_load_curve(t, P, fit_from_time=ramp, **kw)
+    assert after.stiffness == pytest.approx(k_beam, rel=1e-9)
+    # the 16 N that leave the load at the ramp's end, over a fit from 0 to 860 N: 2.5% soft
+    assert across.stiffness < 0.98 * k_beam
+    # a window that starts above half the peak holds too little of the curve
+    late = reduce.flexural_strength_from_load_curve(t, P, fit_from_time=0.009, **kw)
+    assert late.stiffness is None and "above 0.5" in late.stiffness_note
 
 
 def test_zero_crossing_period_unbiased_by_a_fractional_last_cycle():

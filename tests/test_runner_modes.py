@@ -17,7 +17,7 @@ from icecspm.cases import make_case
 from icecspm.cli import main
 from icecspm.dumps import read_frames
 from icecspm.errors import IcecspmError, LammpsRunError
-from icecspm.run import deck_commands, run_case, run_deck
+from icecspm.run import deck_commands, finished_run, run_case, run_deck
 
 MODES = pytest.mark.parametrize("inprocess", [False, True], ids=["lmp", "inprocess"])
 
@@ -76,6 +76,26 @@ def test_inprocess_run_matches_the_subprocess_run(plugin, tmp_path, capsys):
     for col in a.columns:
         assert np.array_equal(a.columns[col], b.columns[col]), col
     assert os.getcwd() != str(ip)
+
+
+def test_finished_run_is_recognised_only_for_the_same_case(plugin, tmp_path):
+    """validate --reuse: a finished run of the same deck and data file is reduced again;
+    another parameter, an edited data file or a log without its end are run again."""
+    case = make_case("patch-test", "quick", [])
+    assert finished_run(case, tmp_path) is None  # nothing there yet
+    res = run_case(case, tmp_path, progress=None)
+    again = finished_run(case, tmp_path)
+    assert again is not None and again.last_step == res.last_step and again.nprocs == 1
+    assert again.wall_seconds >= 0.0
+    assert finished_run(make_case("patch-test", "quick", ["dt_factor=0.2"]), tmp_path) is None
+    log = tmp_path / "log.lammps"
+    text = log.read_text()
+    log.write_text(text.split("Total wall time:")[0])  # killed before the end
+    assert finished_run(case, tmp_path) is None
+    log.write_text(text)
+    data = tmp_path / "data.lmp"
+    data.write_text(data.read_text() + "\n")
+    assert finished_run(case, tmp_path) is None
 
 
 def _long_case():

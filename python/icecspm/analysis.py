@@ -103,8 +103,8 @@ def count_fragments(positions, link: float) -> tuple[int, np.ndarray]:
 
 
 # --------------------------------------------------------------------------- fracture
-__all__ += ["first_index", "moving_average", "fit_slope", "max_pair_stretch",
-            "fragment_sizes", "paper_reference", "PAPER_REFERENCE"]
+__all__ += ["first_index", "moving_average", "peak_before_drop", "fit_slope",
+            "max_pair_stretch", "fragment_sizes", "paper_reference", "PAPER_REFERENCE"]
 
 
 def first_index(mask) -> int | None:
@@ -125,6 +125,45 @@ def moving_average(y, window: int) -> np.ndarray:
     num = np.convolve(y, ker, mode="same")
     den = np.convolve(np.ones_like(y), ker, mode="same")
     return num / den
+
+
+def peak_before_drop(t, y, window: int, drop: float = 0.5) -> tuple[float, int] | None:
+    """Value of a noisy rising signal at the instant it collapses (a brittle failure), or
+    None if it never does.
+
+    The collapse is the first sample after the maximum of the centred ``window``-sample
+    running mean where ``y`` falls below ``drop`` times that maximum; its start is the
+    largest raw sample between that maximum and the collapse (the top of a sudden drop, or
+    near the top of a gradual one: not the last bump on its way down).  The value is a
+    least-squares line through the ``window`` samples before that start, evaluated at it:
+    it averages one-sample chatter like the running mean, but unlike a centred mean it
+    takes no samples from after the collapse (which read a sudden drop low by about half
+    the window's share of it) and has no lag on a linear rise.  The top sample itself is
+    left out of the fit: being a local maximum, it is where a chatter spike sits, and an
+    end point weighs about four times its share in a line's value there.
+    Returns (value, index of the collapse start).
+    """
+    t = np.asarray(t, dtype=float)
+    y = np.asarray(y, dtype=float)
+    if t.shape != y.shape or t.ndim != 1:
+        raise IcecspmError("peak_before_drop: t and y must be 1-D arrays of the same length")
+    if window < 2:
+        raise IcecspmError(f"peak_before_drop: window must be >= 2 samples, got {window}")
+    if not 0.0 < drop < 1.0:
+        raise IcecspmError(f"peak_before_drop: drop must be in (0, 1), got {drop}")
+    ys = moving_average(y, window)
+    k = int(np.argmax(ys))
+    if ys[k] <= 0.0:
+        return None
+    below = first_index(y[k + 1:] < drop * ys[k])
+    if below is None:
+        return None
+    k_start = k + int(np.argmax(y[k:k + 1 + below]))
+    lo = max(0, k_start - window)
+    if k_start - lo < 2:
+        return float(y[k_start]), k_start
+    a, b = np.polyfit(t[lo:k_start], y[lo:k_start], 1)
+    return float(a * t[k_start] + b), k_start
 
 
 def fit_slope(x, y) -> float:

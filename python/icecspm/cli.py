@@ -89,6 +89,10 @@ def build_parser() -> argparse.ArgumentParser:
                    help="three-point-bending only: the grids to run, of "
                    + ", ".join(TPB_LEVELS) + " (default: coarse at quick, SPH1 SPH2 SPH3 at "
                    "paper; SPH3 takes about 6.6 hours on 2 cores here)")
+    v.add_argument("--reuse", action="store_true",
+                   help="three-point-bending only: reduce the runs already finished in OUT "
+                   "(same deck and data file as the case renders now, a complete log) "
+                   "instead of running them again; the others are run")
     v.add_argument("--quiet", action="store_true", help="no progress lines on stderr")
 
     r = sub.add_parser(
@@ -199,11 +203,14 @@ def _cmd_validate(args) -> int:
                            + ", ".join(VALIDATIONS))
     progress = None if args.quiet else sys.stderr
     rows: list[report.Row] = []
-    if args.levels and "three-point-bending" not in names:
-        raise IcecspmError("--levels applies to three-point-bending only; name that case")
+    for flag, given in (("--levels", args.levels), ("--reuse", args.reuse)):
+        if given and "three-point-bending" not in names:
+            raise IcecspmError(f"{flag} applies to three-point-bending only; name that case")
     for name in names:
-        extra = {"levels": tuple(args.levels)} if (args.levels and
-                                                    name == "three-point-bending") else {}
+        extra = {}
+        if name == "three-point-bending":
+            extra = {"levels": tuple(args.levels) if args.levels else None,
+                     "reuse": args.reuse}
         try:
             rows += VALIDATIONS[name](resolution=args.resolution, out=args.out, nprocs=args.np,
                                       progress=progress, **extra)

@@ -687,41 +687,79 @@ def breaking_events(times, fronts, contacts, min_jump: float) -> BreakingSummary
 # ====================================================================== flexural strength
 @dataclass(frozen=True)
 class FlexuralResult:
-    """Peak load of a three-point-bending load curve and the Eq. 21 strength from it; the
-    initial stiffness dP/d(delta) (least squares up to half the peak) when displacements are
-    given, to compare with 48 EI / L0^3."""
+    """Peak load of a three-point-bending load curve, the Eq. 21 strength from it, and the
+    elastic stiffness dP/d(delta) when deflections are given (compare with 48 EI / L0^3).
+
+    ``failed``: the load collapsed (below half its peak) after the peak; ``peak_load`` is then
+    the load at the collapse (:func:`icecspm.analysis.peak_before_drop`), otherwise the
+    maximum of the running mean.  ``stiffness`` is None, with the reason in
+    ``stiffness_note``, when the fit window holds too little of the curve."""
 
     peak_load: float
     index: int
-    displacement_at_peak: float | None
+    failed: bool
+    deflection_at_peak: float | None
     strength: float
     stiffness: float | None
+    fit_points: int
+    stiffness_note: str
 
     def to_dict(self) -> dict:
         return {k: getattr(self, k) for k in self.__dataclass_fields__}
 
 
-def flexural_strength_from_load_curve(load, *, span: float, width: float, thickness: float,
-                                      displacement=None) -> FlexuralResult:
-    """Flexural strength sigma = 3 P_max L0 / (2 b h^2) (paper Eq. 21) from a load history.
+def flexural_strength_from_load_curve(time, load, *, span: float, width: float,
+                                      thickness: float, deflection=None,
+                                      chatter_samples: int = 2, fit_from_time: float = 0.0,
+                                      fit_up_to: float = 0.9) -> FlexuralResult:
+    """Flexural strength sigma = 3 P L0 / (2 b h^2) (paper Eq. 21) and elastic stiffness from
+    a load history sampled at ``time``.
 
     ``load``: indenter force samples (its magnitude is used: an indenter pushing down gives a
-    negative f_z); ``displacement``: indenter travel at the same samples (optional).
+    negative f_z).  ``chatter_samples``: samples over which one-sample contact chatter is
+    averaged (>= 2).  ``deflection``: mid-span deflection at the same samples (optional).
+
+    The stiffness is the least-squares slope of the raw load against the deflection over
+    the samples from ``fit_from_time`` (the end of a loading ramp: while the indenter
+    accelerates, the load carries the beam's inertia, which leaves the curve when the ramp
+    ends and reads as a softer slope across it) up to ``fit_up_to`` times the peak load,
+    before the peak (damage just before the peak bends the curve).  The window must start
+    below half the peak (a fit over less of the curve is dominated by the beam's ringing);
+    otherwise the stiffness is None.
     """
+    t = np.asarray(time, dtype=float)
     P = np.abs(np.asarray(load, dtype=float))
     if P.ndim != 1 or len(P) < 2 or not np.all(np.isfinite(P)):
         raise IcecspmError("load must be a 1D array of >= 2 finite samples")
-    k = int(np.argmax(P))
-    pk = float(P[k])
+    if t.shape != P.shape:
+        raise IcecspmError(f"time has {t.shape} samples, load {P.shape}")
+    if not 0.0 < fit_up_to <= 1.0:
+        raise IcecspmError(f"fit_up_to must be in (0, 1], got {fit_up_to}")
+    collapse = analysis.peak_before_drop(t, P, chatter_samples)
+    if collapse is not None:
+        pk, k = collapse
+    else:
+        Ps = analysis.moving_average(P, chatter_samples)
+        k = int(np.argmax(Ps))
+        pk = float(Ps[k])
     strength = analytic.flexural_strength(pk, span, width, thickness)
-    d_at, stiff = None, None
-    if displacement is not None:
-        d = np.abs(np.asarray(displacement, dtype=float))
+    d_at, stiff, n_fit, note = None, None, 0, "no deflection given"
+    if deflection is not None:
+        d = np.abs(np.asarray(deflection, dtype=float))
         if d.shape != P.shape:
-            raise IcecspmError(f"displacement has {d.shape} samples, load {P.shape}")
+            raise IcecspmError(f"deflection has {d.shape} samples, load {P.shape}")
         d_at = float(d[k])
-        m = P[: k + 1] <= 0.5 * pk
-        if np.count_nonzero(m) >= 2 and np.ptp(d[: k + 1][m]) > 0:
-            stiff = float(np.polyfit(d[: k + 1][m], P[: k + 1][m], 1)[0])
-    return FlexuralResult(peak_load=pk, index=k, displacement_at_peak=d_at, strength=strength,
-                          stiffness=stiff)
+        m = (t[:k] >= fit_from_time) & (P[:k] <= fit_up_to * pk)
+        n_fit = int(np.count_nonzero(m))
+        if n_fit < 3 or np.ptp(d[:k][m]) == 0.0:
+            note = f"{n_fit} samples in the fit window"
+        elif np.min(P[:k][m]) > 0.5 * pk:
+            note = (f"the fit window starts at {np.min(P[:k][m]) / pk:.2f} of the peak load "
+                    "(above 0.5)")
+        else:
+            stiff = float(np.polyfit(d[:k][m], P[:k][m], 1)[0])
+            note = (f"least squares over {n_fit} samples, {np.min(P[:k][m]) / pk:.2f} to "
+                    f"{fit_up_to:g} of the peak load")
+    return FlexuralResult(peak_load=pk, index=k, failed=collapse is not None,
+                          deflection_at_peak=d_at, strength=strength, stiffness=stiff,
+                          fit_points=n_fit, stiffness_note=note)

@@ -39,8 +39,8 @@ from typing import Callable, TextIO
 from . import env
 from .errors import IcecspmError, LammpsRunError
 
-__all__ = ["RunResult", "ThermoParser", "run_deck", "run_case", "format_progress",
-           "deck_commands"]
+__all__ = ["RunResult", "ThermoParser", "run_deck", "run_case", "finished_run",
+           "format_progress", "deck_commands"]
 
 #: seconds between checks of the timeout and of new output
 POLL = 0.2
@@ -483,6 +483,38 @@ def run_deck(
     return RunResult(run_dir=run_dir, deck=deck, log=run_dir / log_name, returncode=rc,
                      wall_seconds=wall, nprocs=nprocs, last_step=parser.step,
                      warnings=parser.warnings, inprocess=inprocess)
+
+
+def finished_run(case, run_dir) -> RunResult | None:
+    """The result of a finished run of ``case`` already in ``run_dir``, or None.
+
+    Finished means: the directory's in.lmp and data.lmp are those ``case`` renders now
+    (byte for byte, so a changed parameter or a changed deck writer is a different run), and
+    its log ends with LAMMPS' total wall time and has no ERROR line.  The wall seconds and
+    ranks are those of the log.
+    """
+    import tempfile
+
+    from .runreport import summarize_log
+
+    run_dir = Path(run_dir).resolve()
+    log = run_dir / "log.lammps"
+    if not log.is_file():
+        return None
+    with tempfile.TemporaryDirectory() as tmp:
+        case.render_deck(tmp)
+        for name in ("in.lmp", "data.lmp"):
+            mine = run_dir / name
+            if not mine.is_file() or mine.read_bytes() != (Path(tmp) / name).read_bytes():
+                return None
+    facts = summarize_log(log)
+    if facts["total_wall_time"] is None or facts["error"] is not None or not facts["runs"]:
+        return None
+    hms = [float(w) for w in facts["total_wall_time"].split(":")]
+    wall = sum(v * 60.0**k for k, v in enumerate(reversed(hms)))
+    return RunResult(run_dir=run_dir, deck=run_dir / "in.lmp", log=log, returncode=0,
+                     wall_seconds=wall, nprocs=facts["runs"][-1]["procs"],
+                     last_step=facts["last_step"], warnings=facts["warnings"])
 
 
 def run_case(case, run_dir, nprocs: int = 1, progress: TextIO | None = sys.stderr,

@@ -15,13 +15,13 @@ from typing import Callable, TextIO
 
 import numpy as np
 
-from . import analysis, analytic
+from . import analysis, analytic, reduce
 from .cases import (BarWave, FragmentBar, MomentumBlock, OscillatingPlate, ParallelBlock, PatchTest,
                     Rings, Tension, ThreePointBending)
 from .dumps import read_frames
 from .errors import IcecspmError
 from .report import Row, new_figure, save_figure, write_details
-from .run import run_case
+from .run import finished_run, run_case
 from .validate_floating import (validate_absorbing_zone, validate_foundation_beam,
                                 validate_icebreaking, validate_thickness_sweep)
 
@@ -486,16 +486,14 @@ def validate_fragments(resolution: str = "quick", out="runs/validate", nprocs: i
 # ====================================================================== C: 3-point bending
 #: second loading speed of the rate check (validation.md C: same strength +-2% at two speeds)
 TPB_SPEED_FACTOR = 2.0
-#: running-mean window of the load, in fundamental bending periods T1: removes the contact
-#: chatter of the rigid rollers (one-sample spikes of +-10%) and keeps the loading curve
+#: chatter window of the load, in fundamental bending periods T1: the rigid rollers' contact
+#: chatters (one-sample spikes of +-10%); the plotted load is a centred running mean over
+#: it, and the peak is a line through the samples before the collapse over it
+#: (reduce.flexural_strength_from_load_curve)
 TPB_SMOOTHING_PERIODS = 0.05
-#: load window of the elastic-slope fit, fractions of the (smoothed) peak load, before it
-TPB_FIT_WINDOW = (0.2, 0.6)
-#: running mean of load and deflection for the slope fit, in T1: the beam rings at its own
-#: bending period while loaded, and a mean over one period removes that ringing from both
-#: signals alike (a linear P(deflection) stays linear). Measured on the coarse beam: the
-#: slope moved by up to 8 points between fit windows with the 0.05 T1 mean, by 1 with T1.
-TPB_SLOPE_SMOOTHING_PERIODS = 1.0
+#: upper end of the elastic-slope fit, a fraction of the peak load; the fit starts where
+#: the indenter's speed ramp ends (the load carries the beam's inertia until then)
+TPB_FIT_UP_TO = 0.9
 
 
 def _bending_curve(case, run_dir: Path) -> dict:
@@ -506,15 +504,12 @@ def _bending_curve(case, run_dir: Path) -> dict:
     defl = 0.5 * (h["v_ysl"] + h["v_ysr"]) - h["v_ym"]
     defl = defl - defl[0]
     dt_s = float(np.median(np.diff(t))) if t.size > 1 else case.dt
-    w = max(1, int(round(TPB_SMOOTHING_PERIODS * case.bending_period / dt_s)))
+    w = max(2, int(round(TPB_SMOOTHING_PERIODS * case.bending_period / dt_s)))
+    fl = reduce.flexural_strength_from_load_curve(
+        t, P, span=case.span, width=case.width, thickness=case.height, deflection=defl,
+        chatter_samples=w, fit_from_time=case.ramp_time, fit_up_to=TPB_FIT_UP_TO)
     Ps = analysis.moving_average(P, w)
-    k = int(np.argmax(Ps))
-    lo, hi = TPB_FIT_WINDOW
-    w_slope = max(1, int(round(TPB_SLOPE_SMOOTHING_PERIODS * case.bending_period / dt_s)))
-    P_rising = analysis.moving_average(P[:k], w_slope)
-    defl_rising = analysis.moving_average(defl[:k], w_slope)
-    sel = (P_rising >= lo * Ps[k]) & (P_rising <= hi * Ps[k])
-    slope = analysis.fit_slope(defl_rising[sel], P_rising[sel]) if sel.sum() >= 2 else None
+    k = fl.index
     dmg_col = "c_dmax"
     # t = 0 is intact by construction (peri's damage/atom reports 1 on a few atoms at step 0,
     # before its bond family is complete); round-off threshold 1e-6
@@ -527,10 +522,11 @@ def _bending_curve(case, run_dir: Path) -> dict:
     return {
         "t": t, "P": P, "P_smooth": Ps, "deflection": defl, "indenter": h["v_dind"],
         "supports": h["v_Psl"] + h["v_Psr"],
-        "peak_load": float(Ps[k]), "peak_time": float(t[k]), "peak_deflection": float(defl[k]),
-        "peak_load_raw": float(np.max(P)), "smoothing_samples": w,
-        "strength": case.strength(float(Ps[k])),
-        "slope": slope, "fit_points": int(sel.sum()),
+        "peak_load": fl.peak_load, "peak_time": float(t[k]), "peak_deflection": float(defl[k]),
+        "collapsed": fl.failed, "peak_load_raw": float(np.max(P)),
+        "peak_load_running_mean": float(np.max(Ps)), "smoothing_samples": w,
+        "strength": fl.strength,
+        "slope": fl.stiffness, "fit_points": fl.fit_points, "slope_fit": fl.stiffness_note,
         "load_before_first_failure": None if k_first is None else float(Ps[max(k_first - 1, 0)]),
         "first_failure_time": None if k_first is None else float(t[k_first]),
         "first_failure_by": None if k_first is None else
@@ -541,13 +537,15 @@ def _bending_curve(case, run_dir: Path) -> dict:
 
 def validate_three_point_bending(resolution: str = "quick", out="runs/validate",
                                  nprocs: int = 1, progress: TextIO | None = sys.stderr,
-                                 levels=None) -> list[Row]:
+                                 levels=None, reuse: bool = False) -> list[Row]:
     """Three-point bending of the paper's ice beam (validation.md C row 2, physics.md §7):
     elastic slope vs 48EI/L0^3, flexural strength (Eq. 21) at the peak load vs the
     experiment's 2.50 MPa (a target at SPH2/SPH3, as validation.md states) and the paper's
     SPH values, the same strength at two loading speeds, and LAMMPS' peri/pmb beside it.
 
     ``levels``: grids to run (default: coarse at quick; SPH1, SPH2, SPH3 at paper).
+    ``reuse``: reduce a run already finished in its directory (run.finished_run) instead of
+    running it again (a change of the reduction, or runs made one by one).
     """
     out = Path(out) / "three-point-bending"
     paper = analysis.paper_reference()["three_point_bending"]
@@ -565,9 +563,14 @@ def validate_three_point_bending(resolution: str = "quick", out="runs/validate",
         curves = {}
         for label, case in variants:
             run_dir = out / level / label
-            res = run_case(case, run_dir, nprocs=nprocs, progress=progress)
+            res = finished_run(case, run_dir) if reuse else None
+            if res is None:
+                res = run_case(case, run_dir, nprocs=nprocs, progress=progress)
+            elif progress is not None:
+                print(f"three-point-bending: {level} {label}: reusing the finished run in "
+                      f"{run_dir}", file=progress)
             c = _bending_curve(case, run_dir)
-            c.update({"wall_seconds": res.wall_seconds, "nprocs": nprocs,
+            c.update({"wall_seconds": res.wall_seconds, "nprocs": res.nprocs,
                       "steps_run": res.last_step, "speed": case.speed, "dt": case.dt,
                       "natoms": case.particles().n})
             curves[label] = c
@@ -583,8 +586,9 @@ def validate_three_point_bending(resolution: str = "quick", out="runs/validate",
              # centre the outer row (at h/2 - dx/2) reaches sigma_t first at h/(h - dx) of it
              "onset_strength_nominal": base.sigma_t if base.onset == "surface" else
              base.sigma_t * base.height / (base.height - base.dx),
-             "smoothing_window_T1": TPB_SMOOTHING_PERIODS, "fit_window": TPB_FIT_WINDOW,
-             "slope_smoothing_window_T1": TPB_SLOPE_SMOOTHING_PERIODS,
+             "chatter_window_T1": TPB_SMOOTHING_PERIODS,
+             "slope_fit_window": f"end of the speed ramp ({base.ramp_periods:g} T1) to "
+                                 f"{TPB_FIT_UP_TO:g} of the peak load",
              "runs": {k: {kk: vv for kk, vv in v.items() if not isinstance(vv, np.ndarray)}
                       for k, v in curves.items()}}
         details[level] = d
