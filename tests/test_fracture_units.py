@@ -247,49 +247,42 @@ def test_analysis_helpers():
     assert analysis.fragment_sizes([0, 3, 3, 5, 3, 0]) == [3, 1]
 
 
-def _ramp_and_drop(n_rise=400, n_fall=5, chatter=0.0, seed=1):
+def _ramp_and_drop(n_rise=400, n_fall=5, spikes=0, seed=1):
     """A linear load rise to 1000 at sample n_rise - 1, then a fall to 0 over n_fall samples
-    and a flat tail; chatter: one-sample spikes of +-chatter x the load at random samples."""
-    t = np.arange(n_rise + n_fall + 100, dtype=float)
-    y = 1000.0 * t / (n_rise - 1)
+    and a flat tail; ``spikes`` one-sample spikes of +-10% at random samples of the rise, at
+    most one in five consecutive samples (contact chatter)."""
+    y = 1000.0 * np.arange(n_rise + n_fall + 100, dtype=float) / (n_rise - 1)
     y[n_rise - 1:n_rise + n_fall] = np.linspace(1000.0, 0.0, n_fall + 1)
     y[n_rise + n_fall:] = 0.0
-    if chatter:
+    if spikes:
         rng = np.random.default_rng(seed)
-        spikes = rng.choice(n_rise - 1, size=n_rise // 5, replace=False)
-        y[spikes] *= 1.0 + chatter * rng.choice([-1.0, 1.0], size=spikes.size)
-    return t, y
+        at = 5 * rng.choice((n_rise - 1) // 5, size=spikes, replace=False)
+        y[at] *= 1.0 + 0.1 * rng.choice([-1.0, 1.0], size=spikes)
+    return y
 
 
 def test_peak_before_drop_reads_a_brittle_peak_without_the_centred_mean_bias():
     window = 30
-    t, y = _ramp_and_drop()
-    value, k = analysis.peak_before_drop(t, y, window)
-    # a clean line is reproduced exactly (round-off) at the top of the descent
-    assert k == 399 and value == pytest.approx(1000.0, rel=1e-12)
+    y = _ramp_and_drop()
+    value, k = analysis.peak_before_drop(y, window)
+    # the rise is passed through unchanged: the sample two before the top of the drop
+    assert k == 397 and value == y[397] == pytest.approx(1000.0 * 397 / 399, rel=1e-12)
     # the centred running mean straddles the drop and reads it low by several percent
     assert np.max(analysis.moving_average(y, window)) < 0.97 * 1000.0
-    # with +-10% one-sample chatter on a fifth of the samples (the rollers' contact): the
-    # line's value at the end has a standard error of about 2 x 0.1 x 1000 x sqrt(1/5 x
-    # 1/window) ~ 16 for window = 30, so 5% is more than 3 of them
+    # +-10% one-sample chatter on a fifth of the samples is removed exactly
     for seed in range(5):
-        t, y = _ramp_and_drop(chatter=0.1, seed=seed)
-        value, _ = analysis.peak_before_drop(t, y, window)
-        assert value == pytest.approx(1000.0, rel=0.05)
-    # a gradual fall over 100 samples with the same chatter: the top, not a bump on the way
-    # down (the last local maximum before the collapse would be one of those)
-    for seed in range(5):
-        t, y = _ramp_and_drop(n_fall=100, chatter=0.1, seed=seed)
-        fall = slice(400, 500)
-        y[fall] *= 1.0 + 0.1 * np.random.default_rng(seed).choice([-1.0, 1.0], size=100)
-        value, k = analysis.peak_before_drop(t, y, window)
-        assert value == pytest.approx(1000.0, rel=0.05) and 380 <= k <= 420
+        value, _ = analysis.peak_before_drop(_ramp_and_drop(spikes=79, seed=seed), window)
+        assert value == pytest.approx(1000.0 * 397 / 399, rel=1e-12)
+    # a gradual fall over 100 samples with chatter: the top (the median of five samples
+    # around a peak is the third largest), not a bump on the way down
+    value, k = analysis.peak_before_drop(_ramp_and_drop(n_fall=100, spikes=79), window)
+    assert value == pytest.approx(1000.0 * 397 / 399, rel=1e-12) and 397 <= k <= 399
     # a signal that never collapses has no failure peak
-    assert analysis.peak_before_drop(t, t, window) is None
+    assert analysis.peak_before_drop(np.arange(100.0), window) is None
     with pytest.raises(IcecspmError, match="window"):
-        analysis.peak_before_drop(t, y, 1)
+        analysis.peak_before_drop(y, 0)
     with pytest.raises(IcecspmError, match="drop"):
-        analysis.peak_before_drop(t, y, window, drop=1.5)
+        analysis.peak_before_drop(y, window, drop=1.5)
 
 
 def test_paper_reference_is_read_from_the_json(tmp_path, monkeypatch):

@@ -245,16 +245,16 @@ def _beam_load_curve(ramp_time=0.0, inertia=0.0):
 
 def test_flexural_strength_from_load_curve():
     """A linear rise at 48 EI/L0^3 to the 2.5 MPa failure load, then a drop (physics.md §7.3):
-    the line through the samples before the drop reproduces the load at the drop to the
-    sampling step (P_f 0.004% per sample), the least-squares fit the slope to round-off."""
+    the peak is read two samples before the drop (the load rises 0.013% per sample here),
+    the least-squares fit gives the slope to round-off."""
     t, P, d, k_beam, P_f = _beam_load_curve()
     r = reduce.flexural_strength_from_load_curve(t, P, span=0.6, width=0.07, thickness=0.07,
                                                  deflection=d, chatter_samples=20)
     assert r.failed
-    assert r.strength == pytest.approx(2.5e6, rel=2e-4)
-    assert r.peak_load == pytest.approx(P_f, rel=2e-4)
+    assert r.strength == pytest.approx(2.5e6, rel=4e-4)
+    assert r.peak_load == pytest.approx(P_f, rel=4e-4)
     assert r.stiffness == pytest.approx(k_beam, rel=1e-9)
-    assert r.deflection_at_peak == pytest.approx(P_f / k_beam, rel=2e-4)
+    assert r.deflection_at_peak == pytest.approx(P_f / k_beam, rel=4e-4)
     no_d = reduce.flexural_strength_from_load_curve(t, P, span=0.6, width=0.07, thickness=0.07)
     assert no_d.stiffness is None and no_d.strength == r.strength
     # a load that never collapses: the peak is the running mean's maximum, and it is flagged

@@ -127,28 +127,30 @@ def moving_average(y, window: int) -> np.ndarray:
     return num / den
 
 
-def peak_before_drop(t, y, window: int, drop: float = 0.5) -> tuple[float, int] | None:
-    """Value of a noisy rising signal at the instant it collapses (a brittle failure), or
-    None if it never does.
+#: samples of the running median that removes contact chatter from a peak (up to two
+#: adjacent spikes; a monotone rise passes through a median of five unchanged)
+CHATTER_MEDIAN = 5
+
+
+def peak_before_drop(y, window: int, drop: float = 0.5) -> tuple[float, int] | None:
+    """Value of a rising signal at the instant it collapses (a brittle failure), or None if
+    it never does.
 
     The collapse is the first sample after the maximum of the centred ``window``-sample
-    running mean where ``y`` falls below ``drop`` times that maximum; its start is the
-    largest raw sample between that maximum and the collapse (the top of a sudden drop, or
-    near the top of a gradual one: not the last bump on its way down).  The value is a
-    least-squares line through the ``window`` samples before that start, evaluated at it:
-    it averages one-sample chatter like the running mean, but unlike a centred mean it
-    takes no samples from after the collapse (which read a sudden drop low by about half
-    the window's share of it) and has no lag on a linear rise.  The top sample itself is
-    left out of the fit: being a local maximum, it is where a chatter spike sits, and an
-    end point weighs about four times its share in a line's value there.
-    Returns (value, index of the collapse start).
+    running mean where ``y`` falls below ``drop`` times that maximum.  The value is the
+    largest 5-sample running median between that maximum and the collapse, and the index
+    is where it is.  The median removes one- and two-sample spikes (contact chatter) but
+    passes a smooth rise unchanged, ringing included: the value is the load the intact
+    body carried, not a smoothed one.  At a sudden collapse it gives the sample two before
+    the top, where the top itself already carries the first damage's jump.  A centred
+    running mean instead straddles the collapse and reads it low by about half the
+    window's share of the drop (3% in the SPH1 bending beam).
     """
-    t = np.asarray(t, dtype=float)
     y = np.asarray(y, dtype=float)
-    if t.shape != y.shape or t.ndim != 1:
-        raise IcecspmError("peak_before_drop: t and y must be 1-D arrays of the same length")
-    if window < 2:
-        raise IcecspmError(f"peak_before_drop: window must be >= 2 samples, got {window}")
+    if y.ndim != 1:
+        raise IcecspmError("peak_before_drop: y must be a 1-D array")
+    if window < 1:
+        raise IcecspmError(f"peak_before_drop: window must be >= 1 sample, got {window}")
     if not 0.0 < drop < 1.0:
         raise IcecspmError(f"peak_before_drop: drop must be in (0, 1), got {drop}")
     ys = moving_average(y, window)
@@ -158,12 +160,11 @@ def peak_before_drop(t, y, window: int, drop: float = 0.5) -> tuple[float, int] 
     below = first_index(y[k + 1:] < drop * ys[k])
     if below is None:
         return None
-    k_start = k + int(np.argmax(y[k:k + 1 + below]))
-    lo = max(0, k_start - window)
-    if k_start - lo < 2:
-        return float(y[k_start]), k_start
-    a, b = np.polyfit(t[lo:k_start], y[lo:k_start], 1)
-    return float(a * t[k_start] + b), k_start
+    half = CHATTER_MEDIAN // 2
+    padded = np.pad(y, half, mode="edge")
+    med = np.median(np.lib.stride_tricks.sliding_window_view(padded, CHATTER_MEDIAN), axis=1)
+    k_top = k + int(np.argmax(med[k:k + 1 + below]))
+    return float(med[k_top]), k_top
 
 
 def fit_slope(x, y) -> float:

@@ -1263,18 +1263,20 @@ class ThreePointBending(DamageCase):
     level: str = param("coarse", "grid: coarse = 47x5x5 (quick); SPH1/2/3 = 93x10x10, "
                        "140x15x15, 186x20x20 (" + SRC_3PB + ": resolutions); dx = height/n",
                        choices=tuple(TPB_LEVELS))
-    correction: str = param("cspm2", "measured (coarse 47x5x5, 2 ranks): first-order cspm "
-                            "gives an elastic slope 31% below 48EI/L0^3, cspm2 3.5% below "
-                            "(0.7% above Timoshenko); SPH1/SPH2: docs/records",
+    correction: str = param("cspm2", "measured (coarse 47x5x5, 2 ranks): cspm2 gives an "
+                            "elastic slope 2.9% below 48EI/L0^3 (1.3% above Timoshenko), "
+                            "first-order cspm 31% below (read before 2026-12-15's "
+                            "reduction, which gave cspm2 3.5%); SPH1/SPH2: docs/records",
                             choices=CORRECTIONS)
     hourglass: float = param(0.0, "quick (coarse): off; paper grids: C = 1. Measured at SPH1 "
                              "(93x10x10, 0.04 m/s): without it the odd-even mode overstretched "
                              "bonds under the rollers from 91 N on, 1124 were cut by the "
-                             "stretch rule before the peak and the beam broke at 2.289 MPa; "
-                             "with it no bond broke and no atom was damaged before the "
-                             "Drucker-Prager onset at the bottom fibre, 2.391 MPa (slope "
-                             "-7.3% of 48EI/L0^3, -7.8% without). Coarse with C = 1: 2.467 "
-                             "MPa, slope -5.0% (without: 2.03 MPa, -3.5%)", lo=0.0, hi=1.0)
+                             "stretch rule before the peak and the beam broke at 2.289 MPa "
+                             "(slope -7.8% of 48EI/L0^3, both read with the reduction before "
+                             "2026-12-15); with it no bond broke and no atom was damaged "
+                             "before the Drucker-Prager onset at the bottom fibre, 2.439 MPa, "
+                             "slope -4.9%. Coarse with C = 1: 2.483 MPa, slope -2.8% "
+                             "(without: 2.041 MPa, -2.9%)", lo=0.0, hi=1.0)
     E: float = param(6.81e9, SRC_3PB + ": E_Pa", lo=0.0, lo_open=True)
     nu: float = param(0.33, SRC_3PB + ": nu", lo=-1.0, hi=0.5, lo_open=True, hi_open=True)
     rho0: float = param(896.977, SRC_3PB + ": rho", lo=0.0, lo_open=True)

@@ -710,14 +710,15 @@ class FlexuralResult:
 
 def flexural_strength_from_load_curve(time, load, *, span: float, width: float,
                                       thickness: float, deflection=None,
-                                      chatter_samples: int = 2, fit_from_time: float = 0.0,
+                                      chatter_samples: int = 1, fit_from_time: float = 0.0,
                                       fit_up_to: float = 0.9) -> FlexuralResult:
     """Flexural strength sigma = 3 P L0 / (2 b h^2) (paper Eq. 21) and elastic stiffness from
     a load history sampled at ``time``.
 
     ``load``: indenter force samples (its magnitude is used: an indenter pushing down gives a
-    negative f_z).  ``chatter_samples``: samples over which one-sample contact chatter is
-    averaged (>= 2).  ``deflection``: mid-span deflection at the same samples (optional).
+    negative f_z).  ``chatter_samples``: the running mean that finds the peak and, for a
+    load that never collapses, gives it (>= 1).  ``deflection``: mid-span deflection at the
+    same samples (optional).
 
     The stiffness is the least-squares slope of the raw load against the deflection over
     the samples from ``fit_from_time`` (the end of a loading ramp: while the indenter
@@ -735,7 +736,7 @@ def flexural_strength_from_load_curve(time, load, *, span: float, width: float,
         raise IcecspmError(f"time has {t.shape} samples, load {P.shape}")
     if not 0.0 < fit_up_to <= 1.0:
         raise IcecspmError(f"fit_up_to must be in (0, 1], got {fit_up_to}")
-    collapse = analysis.peak_before_drop(t, P, chatter_samples)
+    collapse = analysis.peak_before_drop(P, chatter_samples)
     if collapse is not None:
         pk, k = collapse
     else:

@@ -527,7 +527,7 @@ def _bending_curve(case, run_dir: Path) -> dict:
         "peak_load_running_mean": float(np.max(Ps)), "smoothing_samples": w,
         "strength": fl.strength,
         "slope": fl.stiffness, "fit_points": fl.fit_points, "slope_fit": fl.stiffness_note,
-        "load_before_first_failure": None if k_first is None else float(Ps[max(k_first - 1, 0)]),
+        "load_before_first_failure": None if k_first is None else float(P[max(k_first - 1, 0)]),
         "first_failure_time": None if k_first is None else float(t[k_first]),
         "first_failure_by": None if k_first is None else
         ("bond stretch" if k_bond is not None and k_bond == k_first else "damage"),
@@ -638,14 +638,16 @@ def validate_three_point_bending(resolution: str = "quick", out="runs/validate",
 def _plot_bending(case, curves: dict, out: Path) -> None:
     fig, (a1, a2) = new_figure(1, 2, figsize=(11, 4))
     for label, c in curves.items():
-        a1.plot(c["t"] * 1e3, c["P_smooth"], label=f"{label} ({c['speed'] * 1e3:g} mm/s)")
+        line, = a1.plot(c["t"] * 1e3, c["P_smooth"],
+                        label=f"{label} ({c['speed'] * 1e3:g} mm/s)")
+        a1.plot(c["peak_time"] * 1e3, c["peak_load"], "x", color=line.get_color())
         a2.plot(c["deflection"] * 1e3, c["P_smooth"], label=label)
     d = np.linspace(0.0, max(c["peak_deflection"] for c in curves.values()), 20)
     a2.plot(d * 1e3, case.stiffness_euler_bernoulli() * d, "k--", lw=0.8, label="48EI/L0^3")
     a2.plot(d * 1e3, case.stiffness_timoshenko() * d, "k:", lw=0.8, label="Timoshenko")
     a2.axhline(case.failure_load(), color="grey", lw=0.6)
     a1.set_xlabel("t [ms]")
-    a1.set_ylabel(f"indenter load P [N] (running mean {TPB_SMOOTHING_PERIODS:g} T1)")
+    a1.set_ylabel(f"indenter load P [N] (running mean {TPB_SMOOTHING_PERIODS:g} T1; x: peak)")
     a2.set_xlabel("mid-span deflection [mm]")
     a2.set_ylabel("P [N]")
     a1.legend(fontsize=7)
