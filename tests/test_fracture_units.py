@@ -237,9 +237,6 @@ def test_analysis_helpers():
     y = np.array([0.0, 0.0, 3.0, 0.0, 0.0])
     assert np.allclose(analysis.moving_average(y, 3), [0.0, 1.0, 1.0, 1.0, 0.0])
     assert np.allclose(analysis.moving_average(np.arange(5.0), 3)[1:-1], np.arange(1.0, 4.0))
-    assert analysis.fit_slope([0, 1, 2], [1, 3, 5]) == pytest.approx(2.0)
-    with pytest.raises(IcecspmError):
-        analysis.fit_slope([1.0], [2.0])
     x0 = np.array([[0.0, 0.0], [1.0, 0.0], [2.0, 0.0]])
     x = np.array([[0.0, 0.0], [1.5, 0.0], [2.0, 0.0]])
     s, (i, j) = analysis.max_pair_stretch(x0, x, 1.1)

@@ -103,8 +103,8 @@ def count_fragments(positions, link: float) -> tuple[int, np.ndarray]:
 
 
 # --------------------------------------------------------------------------- fracture
-__all__ += ["first_index", "moving_average", "peak_before_drop", "fit_slope",
-            "max_pair_stretch", "fragment_sizes", "paper_reference", "PAPER_REFERENCE"]
+__all__ += ["first_index", "moving_average", "peak_before_drop", "max_pair_stretch",
+            "fragment_sizes", "paper_reference", "PAPER_REFERENCE"]
 
 
 def first_index(mask) -> int | None:
@@ -144,7 +144,7 @@ def peak_before_drop(y, window: int, drop: float = 0.5) -> tuple[float, int] | N
     body carried, not a smoothed one.  At a sudden collapse it gives the sample two before
     the top, where the top itself already carries the first damage's jump.  A centred
     running mean instead straddles the collapse and reads it low by about half the
-    window's share of the drop (3% in the SPH1 bending beam).
+    window's share of the drop (2% in the SPH1 bending beam).
     """
     y = np.asarray(y, dtype=float)
     if y.ndim != 1:
@@ -165,15 +165,6 @@ def peak_before_drop(y, window: int, drop: float = 0.5) -> tuple[float, int] | N
     med = np.median(np.lib.stride_tricks.sliding_window_view(padded, CHATTER_MEDIAN), axis=1)
     k_top = k + int(np.argmax(med[k:k + 1 + below]))
     return float(med[k_top]), k_top
-
-
-def fit_slope(x, y) -> float:
-    """Least-squares slope dy/dx of (x, y) (>= 2 points with distinct x)."""
-    x = np.asarray(x, dtype=float)
-    y = np.asarray(y, dtype=float)
-    if x.size < 2 or np.ptp(x) == 0.0:
-        raise IcecspmError(f"fit_slope: need >= 2 points with distinct x, got {x.size}")
-    return float(np.polyfit(x, y, 1)[0])
 
 
 def max_pair_stretch(x0, x, link: float) -> tuple[float, tuple[int, int]]:

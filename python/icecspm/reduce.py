@@ -691,8 +691,8 @@ class FlexuralResult:
     elastic stiffness dP/d(delta) when deflections are given (compare with 48 EI / L0^3).
 
     ``failed``: the load collapsed (below half its peak) after the peak; ``peak_load`` is then
-    the load at the collapse (:func:`icecspm.analysis.peak_before_drop`), otherwise the
-    maximum of the running mean.  ``stiffness`` is None, with the reason in
+    the load the intact beam carried last (:func:`icecspm.analysis.peak_before_drop`),
+    otherwise the maximum of the running mean.  ``stiffness`` is None, with the reason in
     ``stiffness_note``, when the fit window holds too little of the curve."""
 
     peak_load: float

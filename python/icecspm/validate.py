@@ -486,10 +486,9 @@ def validate_fragments(resolution: str = "quick", out="runs/validate", nprocs: i
 # ====================================================================== C: 3-point bending
 #: second loading speed of the rate check (validation.md C: same strength +-2% at two speeds)
 TPB_SPEED_FACTOR = 2.0
-#: chatter window of the load, in fundamental bending periods T1: the rigid rollers' contact
-#: chatters (one-sample spikes of +-10%); the plotted load is a centred running mean over
-#: it, and the peak is a line through the samples before the collapse over it
-#: (reduce.flexural_strength_from_load_curve)
+#: running-mean window of the load, in fundamental bending periods T1, against the rigid
+#: rollers' contact chatter: the plotted load, and where the peak is looked for (its value
+#: is the raw load before the collapse, analysis.peak_before_drop)
 TPB_SMOOTHING_PERIODS = 0.05
 #: upper end of the elastic-slope fit, a fraction of the peak load; the fit starts where
 #: the indenter's speed ramp ends (the load carries the beam's inertia until then)
@@ -504,7 +503,7 @@ def _bending_curve(case, run_dir: Path) -> dict:
     defl = 0.5 * (h["v_ysl"] + h["v_ysr"]) - h["v_ym"]
     defl = defl - defl[0]
     dt_s = float(np.median(np.diff(t))) if t.size > 1 else case.dt
-    w = max(2, int(round(TPB_SMOOTHING_PERIODS * case.bending_period / dt_s)))
+    w = max(1, int(round(TPB_SMOOTHING_PERIODS * case.bending_period / dt_s)))
     fl = reduce.flexural_strength_from_load_curve(
         t, P, span=case.span, width=case.width, thickness=case.height, deflection=defl,
         chatter_samples=w, fit_from_time=case.ramp_time, fit_up_to=TPB_FIT_UP_TO)
