@@ -162,13 +162,14 @@ def test_three_point_bending_grids(level, grid):
     assert make_case("three-point-bending", "paper").level == "SPH1"
 
 
-def test_three_point_bending_hourglass_control_at_the_paper_grids():
-    # the paper grids keep the odd-even mode from overstretching bonds (the case's hourglass
-    # source: 1124 bonds cut by the stretch rule before the peak at SPH1 without it)
-    for level in ("SPH1", "SPH2", "SPH3"):
-        case = ThreePointBending.for_resolution("paper", level=level)
+def test_three_point_bending_hourglass_control_at_every_grid():
+    # every grid keeps the odd-even mode from overstretching bonds (the case's hourglass
+    # source: 1124 bonds cut by the stretch rule before the peak at SPH1 without it, from
+    # 29% of the peak on at the coarse grid)
+    cases = [ThreePointBending.for_resolution("paper", level=level)
+             for level in ("SPH1", "SPH2", "SPH3")]
+    for case in cases + [ThreePointBending.for_resolution("quick")]:
         assert case.hourglass == 1.0 and " hourglass 1.0 quadratic " in case.pair_line()
-    assert ThreePointBending.for_resolution("quick").hourglass == 0.0
 
 
 def test_three_point_bending_rollers_touch_at_the_cutoff():

@@ -1255,7 +1255,7 @@ class ThreePointBending(DamageCase):
 
     NAME: ClassVar[str] = "three-point-bending"
     RESOLUTION_DEFAULTS: ClassVar[dict] = {"quick": {"level": "coarse"},
-                                           "paper": {"level": "SPH1", "hourglass": 1.0}}
+                                           "paper": {"level": "SPH1"}}
     DIM: ClassVar[int] = 3
 
     model: str = param("cspm", "case variant: cspm (this plugin) or pmb (LAMMPS pair_style "
@@ -1268,15 +1268,16 @@ class ThreePointBending(DamageCase):
                             "first-order cspm 31% below (read before 2026-12-15's "
                             "reduction, which gave cspm2 3.5%); SPH1/SPH2: docs/records",
                             choices=CORRECTIONS)
-    hourglass: float = param(0.0, "quick (coarse): off; paper grids: C = 1. Measured at SPH1 "
-                             "(93x10x10, 0.04 m/s): without it the odd-even mode overstretched "
-                             "bonds under the rollers from 91 N on, 1124 were cut by the "
-                             "stretch rule before the peak and the beam broke at 2.289 MPa "
-                             "(slope -7.8% of 48EI/L0^3, both read with the reduction before "
-                             "2026-12-15); with it no bond broke and no atom was damaged "
-                             "before the Drucker-Prager onset at the bottom fibre, 2.439 MPa, "
-                             "slope -4.9%. Coarse with C = 1: 2.483 MPa, slope -2.8% "
-                             "(without: 2.041 MPa, -2.9%)", lo=0.0, hi=1.0)
+    hourglass: float = param(1.0, "measured at SPH1 (93x10x10, 0.04 m/s): without it the "
+                             "odd-even mode overstretched bonds under the rollers from 91 N "
+                             "on, 1124 were cut by the stretch rule before the peak and the "
+                             "beam broke at 2.289 MPa (slope -7.8% of 48EI/L0^3, both read "
+                             "with the reduction before 2026-12-15); with C = 1 no bond broke "
+                             "and no atom was damaged before the Drucker-Prager onset at the "
+                             "bottom fibre, 2.439 MPa, slope -4.9%. Coarse (47x5x5): with C = "
+                             "1 the same (first bond and damage at the peak), 2.483 MPa, "
+                             "slope -2.8%, 1.003 at twice the speed; without, bonds cut from "
+                             "278 N (29% of the peak) on, 2.041 MPa, -2.9%", lo=0.0, hi=1.0)
     E: float = param(6.81e9, SRC_3PB + ": E_Pa", lo=0.0, lo_open=True)
     nu: float = param(0.33, SRC_3PB + ": nu", lo=-1.0, hi=0.5, lo_open=True, hi_open=True)
     rho0: float = param(896.977, SRC_3PB + ": rho", lo=0.0, lo_open=True)
