@@ -88,7 +88,7 @@ def build_parser() -> argparse.ArgumentParser:
                    metavar="LEVEL",
                    help="three-point-bending only: the grids to run, of "
                    + ", ".join(TPB_LEVELS) + " (default: coarse at quick, SPH1 SPH2 SPH3 at "
-                   "paper; SPH3 takes about 6.6 hours on 2 cores here)")
+                   "paper; SPH3 takes about 9 hours on 2 cores here)")
     v.add_argument("--reuse", action="store_true",
                    help="three-point-bending only: reduce the runs already finished in OUT "
                    "(same deck and data file as the case renders now, a complete log) "
