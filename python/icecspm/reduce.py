@@ -751,15 +751,16 @@ def flexural_strength_from_load_curve(time, load, *, span: float, width: float,
             raise IcecspmError(f"deflection has {d.shape} samples, load {P.shape}")
         d_at = float(d[k])
         m = (t[:k] >= fit_from_time) & (P[:k] <= fit_up_to * pk)
-        n_fit = int(np.count_nonzero(m))
-        if n_fit < 3 or np.ptp(d[:k][m]) == 0.0:
+        P_fit, d_fit = P[:k][m], d[:k][m]
+        n_fit = int(P_fit.size)
+        if n_fit < 3 or np.ptp(d_fit) == 0.0:
             note = f"{n_fit} samples in the fit window"
-        elif np.min(P[:k][m]) > 0.5 * pk:
-            note = (f"the fit window starts at {np.min(P[:k][m]) / pk:.2f} of the peak load "
+        elif np.min(P_fit) > 0.5 * pk:
+            note = (f"the fit window starts at {np.min(P_fit) / pk:.2f} of the peak load "
                     "(above 0.5)")
         else:
-            stiff = float(np.polyfit(d[:k][m], P[:k][m], 1)[0])
-            note = (f"least squares over {n_fit} samples, {np.min(P[:k][m]) / pk:.2f} to "
+            stiff = float(np.polyfit(d_fit, P_fit, 1)[0])
+            note = (f"least squares over {n_fit} samples, {np.min(P_fit) / pk:.2f} to "
                     f"{fit_up_to:g} of the peak load")
     return FlexuralResult(peak_load=pk, index=k, failed=collapse is not None,
                           deflection_at_peak=d_at, strength=strength, stiffness=stiff,
