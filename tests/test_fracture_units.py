@@ -223,12 +223,33 @@ def test_three_point_bending_decks(tmp_path):
     assert "ASSUMPTION" in info["parameters"]["span"]["source"]
 
 
-def test_three_point_bending_ramp():
-    case = ThreePointBending()
-    tr = case.ramp_time
-    assert tr == pytest.approx(case.bending_period)
-    assert case.displacement_at(tr) == pytest.approx(case.speed * tr / 2)
-    assert case.displacement_at(2 * tr) == pytest.approx(case.speed * 1.5 * tr)
+@pytest.mark.parametrize("shape", ["linear", "cosine"])
+def test_three_point_bending_ramp(shape, tmp_path):
+    """The indenter's travel: the case's formula and the deck's LAMMPS variable agree; the
+    speed reaches V at the ramp's end; the cosine ramp starts and ends without a jump in
+    acceleration (its point)."""
+    case = ThreePointBending(ramp_shape=shape, ramp_periods=1.5)
+    tr, v = case.ramp_time, case.speed
+    assert tr == pytest.approx(1.5 * case.bending_period)
+    assert case.displacement_at(tr) == pytest.approx(v * tr / 2)
+    assert case.displacement_at(2 * tr) == pytest.approx(v * 1.5 * tr)
+    text = case.render_deck(tmp_path).read_text()
+    formula = re.search(r'^variable dind equal "(.+)"$', text, re.M).group(1)
+    as_python = formula.replace("PI", "math.pi").replace("sin", "math.sin")
+    for t in np.linspace(0.0, 2.0 * tr, 41):
+        got = eval(as_python.replace("time", repr(float(t))), {"math": math})  # our own deck
+        assert got == pytest.approx(case.displacement_at(t), rel=1e-12, abs=1e-18)
+    e = 1e-4 * tr
+    def speed(t):
+        return (case.displacement_at(t + e) - case.displacement_at(t - e)) / (2 * e)
+    assert speed(tr - e) == pytest.approx(v, rel=1e-3) and speed(tr + e) == pytest.approx(v)
+    acc_start = (case.displacement_at(2 * e) - 2 * case.displacement_at(e)) / e**2
+    acc_end = (speed(tr - e) - speed(tr - 3 * e)) / (2 * e)
+    if shape == "cosine":
+        assert abs(acc_start) < 1e-3 * v / tr and abs(acc_end) < 1e-2 * v / tr
+    else:
+        assert acc_start == pytest.approx(v / tr, rel=1e-3)
+        assert acc_end == pytest.approx(v / tr, rel=1e-3)
 
 
 # ---------------------------------------------------------------------------- helpers

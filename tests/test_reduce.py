@@ -334,3 +334,12 @@ def test_intact_front_and_breaking_events():
         reduce.breaking_events([0.0, 1.0], [0.0], [True], 1.0)
     with pytest.raises(IcecspmError, match="min_jump"):
         reduce.breaking_events([0.0], [0.0], [True], 0.0)
+
+
+def test_zero_speed_limit():
+    # value = 2.42 - 0.5 v: the limit is exact for a linear speed dependence, either order
+    assert reduce.zero_speed_limit(0.04, 2.42 - 0.02, 0.08, 2.42 - 0.04) == pytest.approx(2.42)
+    assert reduce.zero_speed_limit(0.08, 2.38, 0.04, 2.40) == pytest.approx(2.42)
+    for bad in ((0.04, 1.0, 0.04, 2.0), (0.0, 1.0, 0.04, 2.0), (0.04, 1.0, math.nan, 2.0)):
+        with pytest.raises(IcecspmError, match="speed"):
+            reduce.zero_speed_limit(*bad)

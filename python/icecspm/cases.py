@@ -1247,7 +1247,8 @@ class ThreePointBending(DamageCase):
     frictionless cylinders (axis z) made with ``fix wall/region`` (harmonic, cutoff dx/2:
     the wall touches the particles' volume boundary): no particles, so no bonds to the beam
     and exactly rigid, smooth rollers.  The indenter starts touching (zero force) and moves
-    down with a speed ramped up over ``ramp_periods`` fundamental bending periods.  The load
+    down with a speed ramped up (``ramp_shape``) over ``ramp_periods`` fundamental bending
+    periods.  The load
     P is the indenter's wall force; the deflection is that of the neutral axis at mid-span
     relative to the supports.  ``model = pmb`` runs the same beam with LAMMPS' own
     ``pair_style peri/pmb`` (PERI package) for comparison.
@@ -1296,9 +1297,24 @@ class ThreePointBending(DamageCase):
                          "(physics.md §7.3 shortcut); the validation repeats the run at "
                          "twice the speed and requires the same strength +-2% "
                          "(validation.md C)", lo=0.0, lo_open=True)
-    ramp_periods: float = param(1.0, "numerical choice: the indenter speed ramps up linearly "
-                                "over this many fundamental bending periods T1 (a ramp of "
-                                "exactly T1 leaves no residual T1 oscillation)", lo=0.0)
+    ramp_periods: float = param(1.5, "numerical choice: the indenter speed ramps up over this "
+                                "many fundamental bending periods T1. The cosine ramp's "
+                                "acceleration is a half-sine pulse, which leaves no residual "
+                                "T1 oscillation when it lasts (k + 1/2) T1 (a linear ramp: k "
+                                "T1); 1.5 T1 is the shortest such that also damps the ringing "
+                                "at 4-5 f1 (a mode at f keeps about |cos(pi f t_r)|/(f t_r) "
+                                "of its inertia load under the ramp, a linear ramp up to "
+                                "twice it). "
+                                "Measured at the coarse grid: ringing after the ramp +-12 N "
+                                "(linear, 1 T1), +-7.7 N (cosine, 1 T1), +-2.4 N (cosine, 1.5 "
+                                "T1); a 2 T1 ramp ends above half the peak load, where the "
+                                "slope is not read. SPH1: 2.403 and 2.382 MPa at 0.04 and "
+                                "0.08 m/s, ratio 0.991 (linear over 1 T1: 2.439, 2.391, "
+                                "0.980); docs/records/three-point-bending-SPH1", lo=0.0)
+    ramp_shape: str = param("cosine", "numerical choice: linear = constant acceleration over "
+                            "the ramp; cosine = v(t) = V (1 - cos(pi t / t_r)) / 2, whose "
+                            "acceleration starts and ends at zero (see ramp_periods)",
+                            choices=("linear", "cosine"))
     wall_stiffness: float = param(1.0, "numerical choice: roller contact spring per particle "
                                   "= wall_stiffness x E dx, the stiffness of the pair style's "
                                   "penalty contact (E dx^(d-2))", lo=0.0, lo_open=True)
@@ -1376,6 +1392,8 @@ class ThreePointBending(DamageCase):
         """Indenter displacement (down, > 0) at time t."""
         tr = self.ramp_time
         if tr > 0.0 and t < tr:
+            if self.ramp_shape == "cosine":
+                return 0.5 * self.speed * (t - tr / math.pi * math.sin(math.pi * t / tr))
             return self.speed * t * t / (2.0 * tr)
         return self.speed * (t - 0.5 * tr)
 
@@ -1487,8 +1505,14 @@ class ThreePointBending(DamageCase):
         v = self.speed
         d_stop = self.max_deflection
         e = self.out_every
+        if tr == 0.0:
+            during_ramp = "0"  # never used (time < 0); no division by zero in the formula
+        elif self.ramp_shape == "cosine":
+            during_ramp = f"0.5*(time-{fmt(tr)}/PI*sin(PI*time/{fmt(tr)}))"
+        else:
+            during_ramp = f"time*time/(2*{fmt(tr)})"
         lines = [
-            f"variable dind equal \"{fmt(v)}*((time<{fmt(tr)})*time*time/(2*{fmt(tr)})"
+            f"variable dind equal \"{fmt(v)}*((time<{fmt(tr)})*{during_ramp}"
             f" + (time>={fmt(tr)})*(time-{fmt(0.5 * tr)}))\"",
             "variable dy equal -v_dind",
             f"region ind cylinder z {fmt(xi)} {fmt(yi)} {fmt(R)} INF INF side out "

@@ -765,3 +765,16 @@ def flexural_strength_from_load_curve(time, load, *, span: float, width: float,
     return FlexuralResult(peak_load=pk, index=k, failed=collapse is not None,
                           deflection_at_peak=d_at, strength=strength, stiffness=stiff,
                           fit_points=n_fit, stiffness_note=note)
+
+
+def zero_speed_limit(speed_a: float, value_a: float, speed_b: float, value_b: float) -> float:
+    """A result measured at two loading speeds, extrapolated linearly to zero speed:
+    value(v) = value_0 + c v.  For a displacement-driven test after its ramp, where the
+    dynamic part of the load (the ringing and the inertia of the deflecting body) scales
+    with the speed to first order; the extrapolation doubles that part's scatter."""
+    for name, v in (("speed_a", speed_a), ("speed_b", speed_b)):
+        if not (math.isfinite(v) and v > 0.0):
+            raise IcecspmError(f"{name} must be a finite speed > 0, got {v!r}")
+    if speed_a == speed_b:
+        raise IcecspmError(f"zero_speed_limit needs two different speeds, got {speed_a} twice")
+    return (speed_b * value_a - speed_a * value_b) / (speed_b - speed_a)

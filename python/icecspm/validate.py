@@ -586,7 +586,8 @@ def validate_three_point_bending(resolution: str = "quick", out="runs/validate",
              "onset_strength_nominal": base.sigma_t if base.onset == "surface" else
              base.sigma_t * base.height / (base.height - base.dx),
              "chatter_window_T1": TPB_SMOOTHING_PERIODS,
-             "slope_fit_window": f"end of the speed ramp ({base.ramp_periods:g} T1) to "
+             "slope_fit_window": f"end of the speed ramp ({base.ramp_shape}, "
+                                 f"{base.ramp_periods:g} T1) to "
                                  f"{TPB_FIT_UP_TO:g} of the peak load",
              "runs": {k: {kk: vv for kk, vv in v.items() if not isinstance(vv, np.ndarray)}
                       for k, v in curves.items()}}
@@ -620,6 +621,14 @@ def validate_three_point_bending(resolution: str = "quick", out="runs/validate",
                         f"{base.speed:g} m/s", cf["strength"] / cs["strength"], 1.0,
                         "validation.md C: same strength +-2% at two loading speeds "
                         "(quasi-static loading)", 0.02, resolution))
+        rows.append(Row("three-point-bending",
+                        f"{tag}: flexural strength extrapolated to zero speed [Pa]",
+                        reduce.zero_speed_limit(cs["speed"], cs["strength"], cf["speed"],
+                                                cf["strength"]), sigma_exp,
+                        f"experiment ({src_paper}); linear in the speed through the two "
+                        "runs (reduce.zero_speed_limit), an estimate of the quasi-static "
+                        "strength with twice the runs' ringing scatter", 0.04, resolution,
+                        kind="info"))
         rows.append(Row("three-point-bending",
                         f"{tag}: LAMMPS peri/pmb elastic slope [N/m]", pm["slope"], k_eb,
                         src_eb + "; PMB (nu = 1/4 built in), c calibrated to k = 2E/3 on the "
