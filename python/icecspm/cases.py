@@ -1248,9 +1248,8 @@ class ThreePointBending(DamageCase):
     the wall touches the particles' volume boundary): no particles, so no bonds to the beam
     and exactly rigid, smooth rollers.  The indenter starts touching (zero force) and moves
     down with a speed ramped up (``ramp_shape``) over ``ramp_periods`` fundamental bending
-    periods.  The load
-    P is the indenter's wall force; the deflection is that of the neutral axis at mid-span
-    relative to the supports.  ``model = pmb`` runs the same beam with LAMMPS' own
+    periods.  The load P is the indenter's wall force; the deflection is that of the
+    neutral axis at mid-span relative to the supports.  ``model = pmb`` runs the same beam with LAMMPS' own
     ``pair_style peri/pmb`` (PERI package) for comparison.
     """
 
