@@ -1274,9 +1274,11 @@ class ThreePointBending(DamageCase):
                              "beam broke at 2.289 MPa (slope -7.8% of 48EI/L0^3, both read "
                              "with the reduction before 2026-12-15); with C = 1 no bond broke "
                              "and no atom was damaged before the Drucker-Prager onset at the "
-                             "bottom fibre, 2.439 MPa, slope -4.9%. Coarse (47x5x5): with C = "
+                             "bottom fibre, 2.439 MPa, slope -4.9% (these with the linear ramp "
+                             "over 1 T1). Coarse (47x5x5): with C = "
                              "1 the same (first bond and damage at the peak), 2.483 MPa, "
-                             "slope -2.8%, 1.003 at twice the speed; without, bonds cut from "
+                             "slope -2.8%, 1.003 at twice the speed (linear ramp); without, "
+                             "bonds cut from "
                              "278 N (29% of the peak) on, 2.041 MPa, -2.9%", lo=0.0, hi=1.0)
     E: float = param(6.81e9, SRC_3PB + ": E_Pa", lo=0.0, lo_open=True)
     nu: float = param(0.33, SRC_3PB + ": nu", lo=-1.0, hi=0.5, lo_open=True, hi_open=True)
