@@ -1249,8 +1249,8 @@ class ThreePointBending(DamageCase):
     and exactly rigid, smooth rollers.  The indenter starts touching (zero force) and moves
     down with a speed ramped up (``ramp_shape``) over ``ramp_periods`` fundamental bending
     periods.  The load P is the indenter's wall force; the deflection is that of the
-    neutral axis at mid-span relative to the supports.  ``model = pmb`` runs the same beam with LAMMPS' own
-    ``pair_style peri/pmb`` (PERI package) for comparison.
+    neutral axis at mid-span relative to the supports.  ``model = pmb`` runs the same beam
+    with LAMMPS' own ``pair_style peri/pmb`` (PERI package) for comparison.
     """
 
     NAME: ClassVar[str] = "three-point-bending"
@@ -1274,12 +1274,11 @@ class ThreePointBending(DamageCase):
                              "beam broke at 2.289 MPa (slope -7.8% of 48EI/L0^3, both read "
                              "with the reduction before 2026-12-15); with C = 1 no bond broke "
                              "and no atom was damaged before the Drucker-Prager onset at the "
-                             "bottom fibre, 2.439 MPa, slope -4.9% (these with the linear ramp "
-                             "over 1 T1). Coarse (47x5x5): with C = "
-                             "1 the same (first bond and damage at the peak), 2.483 MPa, "
-                             "slope -2.8%, 1.003 at twice the speed (linear ramp); without, "
-                             "bonds cut from "
-                             "278 N (29% of the peak) on, 2.041 MPa, -2.9%", lo=0.0, hi=1.0)
+                             "bottom fibre, 2.439 MPa, slope -4.9% (these with the linear "
+                             "ramp over 1 T1). Coarse (47x5x5): with C = 1 the same (first "
+                             "bond and damage at the peak), 2.483 MPa, slope -2.8%, 1.003 at "
+                             "twice the speed (linear ramp); without, bonds cut from 278 N "
+                             "(29% of the peak) on, 2.041 MPa, -2.9%", lo=0.0, hi=1.0)
     E: float = param(6.81e9, SRC_3PB + ": E_Pa", lo=0.0, lo_open=True)
     nu: float = param(0.33, SRC_3PB + ": nu", lo=-1.0, hi=0.5, lo_open=True, hi_open=True)
     rho0: float = param(896.977, SRC_3PB + ": rho", lo=0.0, lo_open=True)
@@ -1305,8 +1304,8 @@ class ThreePointBending(DamageCase):
                                 "T1); 1.5 T1 is the shortest such that also damps the ringing "
                                 "at 4-5 f1 (a mode at f keeps about |cos(pi f t_r)|/(f t_r) "
                                 "of its inertia load under the ramp, a linear ramp up to "
-                                "twice it). "
-                                "Measured at the coarse grid: ringing after the ramp +-12 N "
+                                "twice it). Measured at the coarse grid: ringing after the "
+                                "ramp +-12 N "
                                 "(linear, 1 T1), +-7.7 N (cosine, 1 T1), +-2.4 N (cosine, 1.5 "
                                 "T1); a 2 T1 ramp ends above half the peak load, where the "
                                 "slope is not read. SPH1: 2.403 and 2.382 MPa at 0.04 and "
